@@ -1,0 +1,7 @@
+# The DEM core: plain C++17 + Eigen, no OpenFOAM.
+file(GLOB demSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
+add_library(burdenDEM SHARED ${demSources})
+set_source_files_properties(${demSources} PROPERTIES LANGUAGE CXX)
+target_include_directories(burdenDEM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(burdenDEM PUBLIC Eigen3::Eigen)
+install(TARGETS burdenDEM LIBRARY DESTINATION lib)

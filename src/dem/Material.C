@@ -1,0 +1,198 @@
+#include "Material.H"
+#include "InputError.H"
+#include "RestitutionCalibration.H"
+
+#include <map>
+#include <sstream>
+
+namespace dem
+{
+
+namespace
+{
+
+std::string valueText(double value)
+{
+    std::ostringstream os;
+    os << value;
+    return os.str();
+}
+
+void requireRange
+(
+    bool ok,
+    const std::string& file,
+    const std::string& entry,
+    double value,
+    const std::string& range
+)
+{
+    if (!ok)
+    {
+        throw InputError
+        (
+            file, entry, "value " + valueText(value) + " is outside " + range
+        );
+    }
+}
+
+// The value of an unlike-pair property: the override if set, else the wall's
+// value for a particle-wall pair, else the mean.
+double pairValue
+(
+    double overrideValue,
+    const Material& ma, double a,
+    const Material& mb, double b
+)
+{
+    if (overrideValue >= 0)
+    {
+        return overrideValue;
+    }
+    if (ma.wall != mb.wall)
+    {
+        return ma.wall ? a : b;
+    }
+    return 0.5*(a + b);
+}
+
+// The calibration integrates an ODE; materials repeat the same few values.
+double cachedDampingBeta(double restitution)
+{
+    static std::map<double, double> cache;
+    const auto found = cache.find(restitution);
+    if (found != cache.end())
+    {
+        return found->second;
+    }
+    const double beta = clampedDampingBeta(restitution);
+    cache.emplace(restitution, beta);
+    return beta;
+}
+
+} // namespace
+
+void Material::validate(const std::string& file) const
+{
+    const std::string prefix = "materials." + name + ".";
+    requireRange(density > 0, file, prefix + "density", density, "(0, inf)");
+    requireRange
+    (
+        shearModulus > 0, file, prefix + "shearModulus", shearModulus,
+        "(0, inf)"
+    );
+    requireRange
+    (
+        poissonRatio >= 0 && poissonRatio < 0.5, file,
+        prefix + "poissonRatio", poissonRatio, "[0, 0.5)"
+    );
+    requireRange
+    (
+        restitution > 0 && restitution <= 1, file, prefix + "restitution",
+        restitution, "(0, 1]"
+    );
+    requireRange
+    (
+        slidingFriction >= 0, file, prefix + "slidingFriction",
+        slidingFriction, "[0, inf)"
+    );
+    requireRange
+    (
+        rollingFriction >= 0, file, prefix + "rollingFriction",
+        rollingFriction, "[0, inf)"
+    );
+}
+
+MaterialTable::MaterialTable
+(
+    std::vector<Material> materials,
+    const std::vector<InteractionOverride>& overrides,
+    const std::string& file
+)
+:
+    materials_(std::move(materials))
+{
+    if (materials_.empty())
+    {
+        throw InputError(file, "materials", "at least one material is needed");
+    }
+    for (const Material& m : materials_)
+    {
+        m.validate(file);
+    }
+
+    const std::size_t n = materials_.size();
+    std::vector<InteractionOverride> pairOverride(n*n);
+    for (const InteractionOverride& o : overrides)
+    {
+        const int a = index(o.materialA);
+        const int b = index(o.materialB);
+        const std::string entry =
+            "interactions." + o.materialA + "_" + o.materialB;
+        if (a < 0 || b < 0)
+        {
+            throw InputError
+            (
+                file, entry, "names a material that is not defined"
+            );
+        }
+        if (o.restitution >= 0)
+        {
+            requireRange
+            (
+                o.restitution > 0 && o.restitution <= 1, file,
+                entry + ".restitution", o.restitution, "(0, 1]"
+            );
+        }
+        pairOverride[a*n + b] = o;
+        pairOverride[b*n + a] = o;
+    }
+
+    pairs_.resize(n*n);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        for (std::size_t b = 0; b < n; ++b)
+        {
+            const Material& ma = materials_[a];
+            const Material& mb = materials_[b];
+            const InteractionOverride& o = pairOverride[a*n + b];
+            const double nuA = ma.poissonRatio, nuB = mb.poissonRatio;
+            const double eA = ma.youngsModulus(), eB = mb.youngsModulus();
+
+            PairCoefficients& p = pairs_[a*n + b];
+            p.effectiveYoungs =
+                1/((1 - nuA*nuA)/eA + (1 - nuB*nuB)/eB);
+            p.effectiveShear =
+                1/(2*(2 - nuA)*(1 + nuA)/eA + 2*(2 - nuB)*(1 + nuB)/eB);
+            p.restitution = pairValue
+            (
+                o.restitution, ma, ma.restitution, mb, mb.restitution
+            );
+            p.slidingFriction = pairValue
+            (
+                o.slidingFriction, ma, ma.slidingFriction,
+                mb, mb.slidingFriction
+            );
+            p.rollingFriction = pairValue
+            (
+                o.rollingFriction, ma, ma.rollingFriction,
+                mb, mb.rollingFriction
+            );
+            p.dampingBeta = cachedDampingBeta(p.restitution);
+        }
+    }
+}
+
+int MaterialTable::index(const std::string& name) const
+{
+    for (std::size_t i = 0; i < materials_.size(); ++i)
+    {
+        if (materials_[i].name == name)
+        {
+            return int(i);
+        }
+    }
+    return -1;
+}
+
+} // namespace dem

@@ -1,0 +1,100 @@
+// Particle storage laid out for speed: one array per quantity (structure of
+// arrays), so the contact and integration loops stream through memory.
+//
+// Indices [0, nLocal) are the particles this system owns and integrates;
+// [nLocal, size()) are ghost images of owned particles across periodic
+// boundaries, rebuilt with the neighbour list and never integrated.
+#pragma once
+
+#include "Types.H"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace dem
+{
+
+using ImageShift = Eigen::Vector3i;   // periodic image counter, see
+                                      // PeriodicBoundary.H
+
+// Tangential springs of a particle's wall contacts, kept from step to step.
+// A contact is recognised again by its wall and its normal (a particle
+// sliding from one facet of a flat wall to the next keeps its spring).
+// More simultaneous wall contacts than slots (deep corners) restart their
+// springs each step.
+struct WallContactHistory
+{
+    static constexpr int nSlots = 4;
+    int wall[nSlots] = {-1, -1, -1, -1};
+    Vec3 normal[nSlots];
+    Vec3 tangentialOverlap[nSlots];
+};
+
+struct ParticleStore
+{
+    // Per particle, local and ghost
+    std::vector<Vec3> position;
+    std::vector<Vec3> velocity;
+    std::vector<Vec3> angularVelocity;
+    std::vector<Vec3> force;
+    std::vector<Vec3> torque;
+    std::vector<double> radius;
+    std::vector<double> mass;
+    std::vector<double> inertia;        // 2/5 m r^2 (solid sphere)
+    std::vector<int> material;
+    std::vector<int> sizeClass;
+    std::vector<Label> id;
+
+    // Local particles only: how many times each crossed a periodic boundary
+    // (the transform that maps its stored position to its unwrapped one).
+    std::vector<ImageShift> image;
+    std::vector<WallContactHistory> wallHistory;
+
+    // Ghosts only, indexed from 0 at nLocal: owner's index and the transform
+    // that maps the owner onto the ghost.
+    std::vector<int> ghostOwner;
+    std::vector<int> ghostTransform;
+
+    std::size_t nLocal = 0;
+
+    std::size_t size() const { return position.size(); }
+    std::size_t nGhost() const { return size() - nLocal; }
+    bool isGhost(std::size_t i) const { return i >= nLocal; }
+
+    // Appends a local particle (only while there are no ghosts).
+    void addLocal
+    (
+        Label particleId,
+        const Vec3& x,
+        const Vec3& v,
+        const Vec3& omega,
+        double r,
+        double density,
+        int materialIndex,
+        int sizeClassIndex
+    );
+
+    // Removes local particle i by moving the last local particle into its
+    // slot (only while there are no ghosts).
+    void removeLocal(std::size_t i);
+
+    // Drops every ghost.
+    void clearGhosts();
+
+    // Appends a ghost copy of local particle `owner` at x, v, omega.
+    void addGhost
+    (
+        std::size_t owner,
+        int transform,
+        const Vec3& x,
+        const Vec3& v,
+        const Vec3& omega
+    );
+
+    // Total mass and kinetic energy (translational + rotational) of the
+    // local particles.
+    double totalMass() const;
+    double kineticEnergy() const;
+};
+
+} // namespace dem

@@ -1,0 +1,743 @@
+#include "System.H"
+#include "HertzMindlin.H"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace dem
+{
+
+namespace
+{
+
+// A wall contact is the same as last step's if its normal turned by less
+// than 60 degrees (it slid onto a neighbouring facet, or rolled over an
+// edge); a larger turn is a new contact.
+constexpr double sameWallContactCosine = 0.5;
+
+// The cell list is a dense grid over the particles' bounding box; a stray
+// particle far away must not make it huge, so cells grow past this count.
+constexpr double maxCells = 1 << 24;
+
+} // namespace
+
+std::size_t System::SpringKeyHash::operator()(const SpringKey& k) const
+{
+    std::size_t h = std::hash<Label>()(k.a);
+    h = h*1000003u ^ std::hash<Label>()(k.b);
+    h = h*1000003u ^ std::size_t(k.cx*73856093 ^ k.cy*19349663 ^ k.cz*83492791);
+    return h;
+}
+
+System::System
+(
+    MaterialTable materials,
+    WallSet walls,
+    PeriodicBoundary periodic,
+    const Vec3& gravity,
+    double timeStep,
+    double skin
+)
+:
+    materials_(std::move(materials)),
+    walls_(std::move(walls)),
+    periodic_(std::move(periodic)),
+    gravity_(gravity),
+    timeStep_(timeStep),
+    skin_(skin),
+    wallForce_(walls_.size(), Vec3::Zero())
+{}
+
+void System::addParticle
+(
+    Label id,
+    const Vec3& x,
+    const Vec3& v,
+    const Vec3& omega,
+    double radius,
+    int material,
+    int sizeClass
+)
+{
+    saveSprings();
+    particles_.clearGhosts();
+    particles_.addLocal
+    (
+        id, x, v, omega, radius, materials_.material(material).density,
+        material, sizeClass
+    );
+    forcesValid_ = false;
+}
+
+void System::removeParticles(std::vector<std::size_t> indices)
+{
+    saveSprings();
+    particles_.clearGhosts();
+    std::sort(indices.begin(), indices.end(), std::greater<std::size_t>());
+    for (const std::size_t i : indices)
+    {
+        particles_.removeLocal(i);
+    }
+    forcesValid_ = false;
+}
+
+double System::maxRadius() const
+{
+    double r = 0;
+    for (std::size_t i = 0; i < particles_.nLocal; ++i)
+    {
+        r = std::max(r, particles_.radius[i]);
+    }
+    return r;
+}
+
+bool System::needsRebuild() const
+{
+    if (!listValid_)
+    {
+        return true;
+    }
+    const double limit2 = 0.25*skin_*skin_;
+    const std::size_t n = particles_.nLocal;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if ((particles_.position[i] - positionAtBuild_[i]).squaredNorm()
+          > limit2)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+System::SpringKey System::springKey(int i, int j, bool& iIsA) const
+{
+    const ParticleStore& p = particles_;
+    if (!p.isGhost(j))
+    {
+        iIsA = p.id[i] < p.id[j];
+        const int a = iIsA ? i : j;
+        const int b = iIsA ? j : i;
+        const ImageShift c = periodic_.normalised(p.image[a] - p.image[b]);
+        return {p.id[a], p.id[b], c.x(), c.y(), c.z()};
+    }
+    // Pairs with ghosts are listed from the side of the smaller id (or the
+    // particle's own image), so i is A.
+    iIsA = true;
+    const std::size_t g = j - p.nLocal;
+    const int owner = p.ghostOwner[g];
+    const ImageShift c = periodic_.normalised
+    (
+        periodic_.shift(p.ghostTransform[g]) + p.image[i] - p.image[owner]
+    );
+    return {p.id[i], p.id[owner], c.x(), c.y(), c.z()};
+}
+
+void System::saveSprings()
+{
+    if (!listValid_)
+    {
+        return;
+    }
+    for (std::size_t p = 0; p < pairI_.size(); ++p)
+    {
+        if (pairSpring_[p].squaredNorm() == 0)
+        {
+            continue;
+        }
+        bool iIsA;
+        const SpringKey key = springKey(pairI_[p], pairJ_[p], iIsA);
+        const int a = iIsA ? pairI_[p] : pairJ_[p];
+        const Vec3 spring = iIsA ? pairSpring_[p] : Vec3(-pairSpring_[p]);
+        savedSprings_[key] =
+            periodic_.rotationOfShift(particles_.image[a])*spring;
+    }
+    pairI_.clear();
+    pairJ_.clear();
+    pairReaction_.clear();
+    pairSpring_.clear();
+    listValid_ = false;
+}
+
+void System::rebuild()
+{
+    saveSprings();
+    particles_.clearGhosts();
+
+    ParticleStore& p = particles_;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        const ImageShift applied = periodic_.wrap(p, i);
+        if (applied != ImageShift::Zero())
+        {
+            const Eigen::Matrix3d turn = periodic_.rotationOfShift(applied);
+            WallContactHistory& h = p.wallHistory[i];
+            for (int s = 0; s < WallContactHistory::nSlots; ++s)
+            {
+                h.normal[s] = turn*h.normal[s];
+                h.tangentialOverlap[s] = turn*h.tangentialOverlap[s];
+            }
+        }
+    }
+
+    const double rMax = maxRadius();
+    periodic_.makeGhosts(p, 2*rMax + skin_);
+    buildPairs();
+    buildNearWalls();
+
+    positionAtBuild_.assign
+    (
+        p.position.begin(), p.position.begin() + p.nLocal
+    );
+    listValid_ = true;
+    ++nRebuilds_;
+}
+
+void System::buildPairs()
+{
+    const ParticleStore& p = particles_;
+    const std::size_t n = p.size();
+    pairI_.clear();
+    pairJ_.clear();
+    pairReaction_.clear();
+    pairSpring_.clear();
+    if (p.nLocal == 0)
+    {
+        return;
+    }
+
+    // Cell list over the bounding box, cells no smaller than the largest
+    // contact range so the 27 neighbouring cells hold every candidate.
+    Vec3 lower = p.position[0], upper = p.position[0];
+    for (std::size_t i = 1; i < n; ++i)
+    {
+        lower = lower.cwiseMin(p.position[i]);
+        upper = upper.cwiseMax(p.position[i]);
+    }
+    const double range = 2*maxRadius() + skin_;
+    double cell = range;
+    const Vec3 extent = upper - lower;
+    while
+    (
+        (std::floor(extent.x()/cell) + 1)*(std::floor(extent.y()/cell) + 1)
+       *(std::floor(extent.z()/cell) + 1) > maxCells
+    )
+    {
+        cell *= 2;
+    }
+    const int nx = int(extent.x()/cell) + 1;
+    const int ny = int(extent.y()/cell) + 1;
+    const int nz = int(extent.z()/cell) + 1;
+    auto cellIndex = [&](const Vec3& x, int& cx, int& cy, int& cz)
+    {
+        cx = std::min(int((x.x() - lower.x())/cell), nx - 1);
+        cy = std::min(int((x.y() - lower.y())/cell), ny - 1);
+        cz = std::min(int((x.z() - lower.z())/cell), nz - 1);
+        return (std::size_t(cz)*ny + cy)*nx + cx;
+    };
+
+    const std::size_t nCells = std::size_t(nx)*ny*nz;
+    std::vector<int> cellStart(nCells + 1, 0);
+    std::vector<std::size_t> cellOf(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        int cx, cy, cz;
+        cellOf[i] = cellIndex(p.position[i], cx, cy, cz);
+        ++cellStart[cellOf[i] + 1];
+    }
+    for (std::size_t c = 0; c < nCells; ++c)
+    {
+        cellStart[c + 1] += cellStart[c];
+    }
+    std::vector<int> sorted(n);
+    {
+        std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            sorted[fill[cellOf[i]]++] = int(i);
+        }
+    }
+
+    const int halfTurn =
+        periodic_.kind() == PeriodicBoundary::Kind::rotational
+     && periodic_.nSectors() % 2 == 0
+      ? periodic_.nSectors()/2 : -1;
+
+    // Whether a (local i, ghost j) pair is listed here: once per physical
+    // pair, from the smaller id; a particle's own images once per pair of
+    // opposite transforms.
+    auto listGhostPair = [&](int i, int j, char& reaction)
+    {
+        const std::size_t g = j - p.nLocal;
+        const int owner = p.ghostOwner[g];
+        reaction = 1;
+        if (owner != i)
+        {
+            return p.id[i] < p.id[owner];
+        }
+        const ImageShift& s = periodic_.shift(p.ghostTransform[g]);
+        if (periodic_.kind() == PeriodicBoundary::Kind::rotational)
+        {
+            if (s.x() == halfTurn)
+            {
+                reaction = 0;
+            }
+            return 2*s.x() <= periodic_.nSectors();
+        }
+        for (int d = 0; d < 3; ++d)
+        {
+            if (s[d] != 0)
+            {
+                return s[d] > 0;
+            }
+        }
+        return false;
+    };
+
+    for (const int i : sorted)
+    {
+        if (p.isGhost(i))
+        {
+            continue;
+        }
+        int cx, cy, cz;
+        cellIndex(p.position[i], cx, cy, cz);
+        const Vec3& xi = p.position[i];
+        const double ri = p.radius[i] + skin_;
+        for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, nz - 1); ++dz)
+        for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, ny - 1); ++dy)
+        for (int dx = std::max(cx - 1, 0); dx <= std::min(cx + 1, nx - 1); ++dx)
+        {
+            const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
+            for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+            {
+                const int j = sorted[s];
+                char reaction = 1;
+                if (p.isGhost(j))
+                {
+                    if (!listGhostPair(i, j, reaction))
+                    {
+                        continue;
+                    }
+                }
+                else if (j <= i)
+                {
+                    continue;
+                }
+                const double reach = ri + p.radius[j];
+                if ((p.position[j] - xi).squaredNorm() < reach*reach)
+                {
+                    pairI_.push_back(i);
+                    pairJ_.push_back(j);
+                    pairReaction_.push_back(reaction);
+                    pairSpring_.push_back(Vec3::Zero());
+                }
+            }
+        }
+    }
+
+    // Springs of contacts that existed before this rebuild.
+    if (!savedSprings_.empty())
+    {
+        for (std::size_t q = 0; q < pairI_.size(); ++q)
+        {
+            bool iIsA;
+            const SpringKey key = springKey(pairI_[q], pairJ_[q], iIsA);
+            const auto found = savedSprings_.find(key);
+            if (found == savedSprings_.end())
+            {
+                continue;
+            }
+            const int a = iIsA ? pairI_[q] : pairJ_[q];
+            const Vec3 spring =
+                periodic_.rotationOfShift(-particles_.image[a])*found->second;
+            pairSpring_[q] = iIsA ? spring : Vec3(-spring);
+        }
+        savedSprings_.clear();
+    }
+}
+
+void System::buildNearWalls()
+{
+    const ParticleStore& p = particles_;
+    nearWallStart_.assign(p.nLocal + 1, 0);
+    nearWall_.clear();
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        for (int w = 0; w < walls_.size(); ++w)
+        {
+            // Within reach before the next rebuild: each particle moves at
+            // most skin/2 until then.
+            if (walls_.gap(w, p.position[i], p.radius[i]) < 0.5*skin_)
+            {
+                nearWall_.push_back(w);
+            }
+        }
+        nearWallStart_[i + 1] = int(nearWall_.size());
+    }
+}
+
+void System::kick(double halfStep)
+{
+    ParticleStore& p = particles_;
+    const std::size_t n = p.nLocal;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p.velocity[i] += halfStep/p.mass[i]*p.force[i];
+        p.angularVelocity[i] += halfStep/p.inertia[i]*p.torque[i];
+    }
+}
+
+void System::step()
+{
+    if (!listValid_)
+    {
+        rebuild();
+    }
+    if (!forcesValid_)
+    {
+        computeForces();
+    }
+
+    const double dt = timeStep_;
+    kick(0.5*dt);
+    ParticleStore& p = particles_;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        p.position[i] += dt*p.velocity[i];
+    }
+    if (needsRebuild())
+    {
+        rebuild();
+    }
+    else
+    {
+        periodic_.updateGhosts(p);
+    }
+    computeForces();
+    kick(0.5*dt);
+
+    ++stepCount_;
+    time_ += dt;
+}
+
+void System::computeForces()
+{
+    ParticleStore& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.force[i] = i < p.nLocal ? Vec3(p.mass[i]*gravity_) : Vec3::Zero();
+        p.torque[i].setZero();
+    }
+    pairForces();
+    periodic_.foldGhostLoads(p);
+    wallContactForces();
+    forcesValid_ = true;
+}
+
+void System::pairForces()
+{
+    ParticleStore& p = particles_;
+    const double dt = timeStep_;
+    const std::size_t nPair = pairI_.size();
+    for (std::size_t q = 0; q < nPair; ++q)
+    {
+        const int i = pairI_[q];
+        const int j = pairJ_[q];
+        const Vec3 d = p.position[i] - p.position[j];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const double radiusSum = ri + rj;
+        const double distance2 = d.squaredNorm();
+        if (distance2 >= radiusSum*radiusSum)
+        {
+            pairSpring_[q].setZero();
+            continue;
+        }
+        const double distance = std::sqrt(distance2);
+
+        ContactKinematics k;
+        k.normal = d/distance;
+        k.overlap = radiusSum - distance;
+        k.effectiveRadius = ri*rj/radiusSum;
+        k.effectiveMass = p.mass[i]*p.mass[j]/(p.mass[i] + p.mass[j]);
+        k.armI = ri;
+        k.armJ = rj;
+        k.contactVelocity = p.velocity[i] - p.velocity[j]
+          - (ri*p.angularVelocity[i] + rj*p.angularVelocity[j])
+           .cross(k.normal);
+        k.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
+        k.rollingCompliance = ri/p.inertia[i] + rj/p.inertia[j];
+
+        ContactLoad load;
+        hertzMindlin
+        (
+            materials_.pair(p.material[i], p.material[j]), k, dt,
+            pairSpring_[q], load
+        );
+        p.force[i] += load.forceOnI;
+        p.torque[i] += load.torqueOnI;
+        if (pairReaction_[q])
+        {
+            p.force[j] -= load.forceOnI;
+            p.torque[j] += load.torqueOnJ;
+        }
+    }
+}
+
+void System::wallContactForces()
+{
+    ParticleStore& p = particles_;
+    const double dt = timeStep_;
+    for (Vec3& f : wallForce_)
+    {
+        f.setZero();
+    }
+
+    struct WallTouchOf
+    {
+        int wall;
+        WallTouch touch;
+        int slot;
+    };
+    std::vector<WallTouchOf> touches;
+
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        const int begin = nearWallStart_[i], end = nearWallStart_[i + 1];
+        if (begin == end)
+        {
+            continue;
+        }
+        touches.clear();
+        for (int q = begin; q < end; ++q)
+        {
+            touchBuffer_.clear();
+            walls_.findTouches
+            (
+                nearWall_[q], p.position[i], p.radius[i], touchBuffer_
+            );
+            for (const WallTouch& t : touchBuffer_)
+            {
+                touches.push_back({nearWall_[q], t, -1});
+            }
+        }
+
+        // Match this step's touches to last step's springs, then give new
+        // touches the free slots, then forget springs not matched.
+        WallContactHistory& h = p.wallHistory[i];
+        bool used[WallContactHistory::nSlots] = {};
+        for (WallTouchOf& t : touches)
+        {
+            double best = sameWallContactCosine;
+            for (int s = 0; s < WallContactHistory::nSlots; ++s)
+            {
+                if (h.wall[s] == t.wall && !used[s])
+                {
+                    const double c = h.normal[s].dot(t.touch.normal);
+                    if (c > best)
+                    {
+                        best = c;
+                        t.slot = s;
+                    }
+                }
+            }
+            if (t.slot >= 0)
+            {
+                used[t.slot] = true;
+            }
+        }
+        for (WallTouchOf& t : touches)
+        {
+            for (int s = 0; t.slot < 0 && s < WallContactHistory::nSlots; ++s)
+            {
+                if (!used[s])
+                {
+                    used[s] = true;
+                    t.slot = s;
+                    h.wall[s] = t.wall;
+                    h.tangentialOverlap[s].setZero();
+                }
+            }
+        }
+        for (int s = 0; s < WallContactHistory::nSlots; ++s)
+        {
+            if (!used[s])
+            {
+                h.wall[s] = -1;
+            }
+        }
+
+        const double ri = p.radius[i];
+        for (const WallTouchOf& t : touches)
+        {
+            ContactKinematics k;
+            k.normal = t.touch.normal;
+            k.overlap = t.touch.overlap;
+            k.effectiveRadius = ri;
+            k.effectiveMass = p.mass[i];
+            k.armI = ri;
+            k.armJ = 0;
+            k.contactVelocity =
+                p.velocity[i] - ri*p.angularVelocity[i].cross(k.normal);
+            k.relativeSpin = p.angularVelocity[i];
+            k.rollingCompliance = ri/p.inertia[i];
+
+            Vec3 scratch = Vec3::Zero();
+            Vec3& spring = t.slot >= 0 ? h.tangentialOverlap[t.slot] : scratch;
+            if (t.slot >= 0)
+            {
+                h.normal[t.slot] = k.normal;
+            }
+            ContactLoad load;
+            hertzMindlin
+            (
+                materials_.pair(p.material[i], walls_.material(t.wall)), k,
+                dt, spring, load
+            );
+            p.force[i] += load.forceOnI;
+            p.torque[i] += load.torqueOnI;
+            wallForce_[t.wall] -= load.forceOnI;
+        }
+    }
+}
+
+std::size_t System::nContacts() const
+{
+    std::size_t n = 0;
+    for (std::size_t q = 0; q < pairI_.size(); ++q)
+    {
+        const double reach =
+            particles_.radius[pairI_[q]] + particles_.radius[pairJ_[q]];
+        n += (particles_.position[pairI_[q]] - particles_.position[pairJ_[q]])
+            .squaredNorm() < reach*reach;
+    }
+    return n;
+}
+
+double System::elasticEnergy() const
+{
+    // Hertz: Fn = kn dn^(3/2) stores 2/5 kn dn^(5/2), kn = 4/3 E* sqrt(R*).
+    const ParticleStore& p = particles_;
+    auto hertzEnergy = [](double eStar, double rStar, double overlap)
+    {
+        return 0.4*4.0/3.0*eStar*std::sqrt(rStar)*std::pow(overlap, 2.5);
+    };
+    double energy = 0;
+    for (std::size_t q = 0; q < pairI_.size(); ++q)
+    {
+        const int i = pairI_[q], j = pairJ_[q];
+        const double radiusSum = p.radius[i] + p.radius[j];
+        const double distance = (p.position[i] - p.position[j]).norm();
+        if (distance < radiusSum)
+        {
+            energy += hertzEnergy
+            (
+                materials_.pair(p.material[i], p.material[j]).effectiveYoungs,
+                p.radius[i]*p.radius[j]/radiusSum, radiusSum - distance
+            );
+        }
+    }
+    std::vector<WallTouch> touches;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        for (int w = 0; w < walls_.size(); ++w)
+        {
+            touches.clear();
+            walls_.findTouches(w, p.position[i], p.radius[i], touches);
+            for (const WallTouch& t : touches)
+            {
+                energy += hertzEnergy
+                (
+                    materials_.pair(p.material[i], walls_.material(w))
+                        .effectiveYoungs,
+                    p.radius[i], t.overlap
+                );
+            }
+        }
+    }
+    return energy;
+}
+
+double System::potentialEnergy() const
+{
+    double energy = 0;
+    for (std::size_t i = 0; i < particles_.nLocal; ++i)
+    {
+        energy -= particles_.mass[i]*gravity_.dot(particles_.position[i]);
+    }
+    return energy;
+}
+
+std::vector<System::PairSpring> System::pairSprings() const
+{
+    std::vector<PairSpring> springs;
+    for (const auto& entry : savedSprings_)
+    {
+        const SpringKey& k = entry.first;
+        springs.push_back({k.a, k.b, ImageShift(k.cx, k.cy, k.cz), entry.second});
+    }
+    if (!listValid_)
+    {
+        return springs;
+    }
+    for (std::size_t q = 0; q < pairI_.size(); ++q)
+    {
+        if (pairSpring_[q].squaredNorm() == 0)
+        {
+            continue;
+        }
+        bool iIsA;
+        const SpringKey k = springKey(pairI_[q], pairJ_[q], iIsA);
+        const int a = iIsA ? pairI_[q] : pairJ_[q];
+        const Vec3 spring = iIsA ? pairSpring_[q] : Vec3(-pairSpring_[q]);
+        springs.push_back
+        (
+            {
+                k.a, k.b, ImageShift(k.cx, k.cy, k.cz),
+                periodic_.rotationOfShift(particles_.image[a])*spring
+            }
+        );
+    }
+    return springs;
+}
+
+void System::setPairSprings(const std::vector<PairSpring>& springs)
+{
+    saveSprings();
+    particles_.clearGhosts();
+    savedSprings_.clear();
+    for (const PairSpring& s : springs)
+    {
+        savedSprings_[
+            {
+                s.idA, s.idB, s.relativeImage.x(), s.relativeImage.y(),
+                s.relativeImage.z()
+            }] = s.tangentialOverlap;
+    }
+    forcesValid_ = false;
+}
+
+} // namespace dem
+
+namespace dem
+{
+
+void System::checkpoint()
+{
+    saveSprings();
+    particles_.clearGhosts();
+}
+
+void System::setLoads
+(
+    const std::vector<Vec3>& force, const std::vector<Vec3>& torque
+)
+{
+    particles_.clearGhosts();
+    particles_.force = force;
+    particles_.torque = torque;
+    forcesValid_ = true;
+}
+
+} // namespace dem

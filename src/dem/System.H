@@ -1,0 +1,185 @@
+// A DEM system: particles, walls, periodic boundaries and the contact law,
+// advanced by velocity Verlet (SPEC section 2).
+//
+// One step of length dt:
+//   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
+//   x += dt v                               (drift)
+//   rebuild the neighbour list if any particle moved more than skin/2 since
+//   the last build (wrapping particles into the periodic domain and making
+//   new ghosts then), else move the ghosts with their owners
+//   F, T = gravity + contacts               (SPEC §2 contact law)
+//   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
+//
+// The neighbour list is a Verlet list of pairs closer than ri + rj + skin,
+// found with a cell list; it holds each physical pair once (pairs with
+// ghosts from the side of the smaller particle id) and carries the
+// tangential spring of every contact, also when a contact moves across a
+// periodic boundary.
+#pragma once
+
+#include "Material.H"
+#include "ParticleStore.H"
+#include "PeriodicBoundary.H"
+#include "WallSet.H"
+
+#include <unordered_map>
+#include <vector>
+
+namespace dem
+{
+
+class System
+{
+public:
+    System
+    (
+        MaterialTable materials,
+        WallSet walls,
+        PeriodicBoundary periodic,
+        const Vec3& gravity,
+        double timeStep,
+        double skin
+    );
+
+    // Adds a particle; its id must be new. Takes effect at once (the
+    // neighbour list is rebuilt before the next force evaluation).
+    void addParticle
+    (
+        Label id,
+        const Vec3& x,
+        const Vec3& v,
+        const Vec3& omega,
+        double radius,
+        int material,
+        int sizeClass
+    );
+
+    // Removes the local particles whose indices are listed.
+    void removeParticles(std::vector<std::size_t> indices);
+
+    // One velocity-Verlet step.
+    void step();
+
+    void advance(long nSteps)
+    {
+        for (long n = 0; n < nSteps; ++n)
+        {
+            step();
+        }
+    }
+
+    // State
+    const ParticleStore& particles() const { return particles_; }
+    ParticleStore& particles() { return particles_; }
+    const MaterialTable& materials() const { return materials_; }
+    const WallSet& walls() const { return walls_; }
+    const PeriodicBoundary& periodic() const { return periodic_; }
+    double time() const { return time_; }
+    long stepCount() const { return stepCount_; }
+    double timeStep() const { return timeStep_; }
+    const Vec3& gravity() const { return gravity_; }
+    void setTime(double t, long steps) { time_ = t; stepCount_ = steps; }
+
+    // Diagnostics
+    long nRebuilds() const { return nRebuilds_; }
+    std::size_t nPairs() const { return pairI_.size(); }
+    std::size_t nContacts() const;
+    // Elastic energy stored in the normal springs, sum of 2/5 kn dn^(5/2).
+    double elasticEnergy() const;
+    // Gravitational potential energy -m g.x of the local particles.
+    double potentialEnergy() const;
+    // Total force of the particles on each wall in the last step.
+    const std::vector<Vec3>& wallForces() const { return wallForce_; }
+
+    // Tangential springs of the particle-particle contacts, keyed by the
+    // two ids and their relative periodic image, for restart files.
+    struct PairSpring
+    {
+        Label idA;              // the smaller id
+        Label idB;
+        ImageShift relativeImage;
+        Vec3 tangentialOverlap; // of A relative to B, in A's unwrapped frame
+    };
+    std::vector<PairSpring> pairSprings() const;
+    void setPairSprings(const std::vector<PairSpring>& springs);
+
+    // Makes this instant a restart point: the springs go into the keyed
+    // store and the next step starts from a fresh neighbour list, exactly
+    // as a run restarted from what is written now does. With the forces of
+    // the last step written too (setLoads on reading), N steps + restart +
+    // N steps then equals 2N steps bit for bit.
+    void checkpoint();
+
+    // Forces and torques of the local particles from a restart file.
+    void setLoads
+    (
+        const std::vector<Vec3>& force, const std::vector<Vec3>& torque
+    );
+
+private:
+    MaterialTable materials_;
+    WallSet walls_;
+    PeriodicBoundary periodic_;
+    Vec3 gravity_;
+    double timeStep_;
+    double skin_;
+
+    ParticleStore particles_;
+    double time_ = 0;
+    long stepCount_ = 0;
+
+    // Verlet list: pair p joins pairI_[p] (local) and pairJ_[p] (local or
+    // ghost); pairReaction_[p] is 0 only for a particle touching its own
+    // image across the axis of a half-turn, whose reaction is the same
+    // contact seen again.
+    std::vector<int> pairI_;
+    std::vector<int> pairJ_;
+    std::vector<char> pairReaction_;
+    std::vector<Vec3> pairSpring_;
+
+    // Walls each local particle may touch before the next rebuild.
+    std::vector<int> nearWallStart_;
+    std::vector<int> nearWall_;
+
+    std::vector<Vec3> positionAtBuild_;
+    bool listValid_ = false;
+    bool forcesValid_ = false;
+    long nRebuilds_ = 0;
+
+    // Springs waiting for the next rebuild (restart, or saved at a
+    // rebuild), keyed by PairSpring's ids and image.
+    struct SpringKey
+    {
+        Label a, b;
+        int cx, cy, cz;
+        bool operator==(const SpringKey& o) const
+        {
+            return a == o.a && b == o.b && cx == o.cx && cy == o.cy
+                && cz == o.cz;
+        }
+    };
+    struct SpringKeyHash
+    {
+        std::size_t operator()(const SpringKey& k) const;
+    };
+    std::unordered_map<SpringKey, Vec3, SpringKeyHash> savedSprings_;
+
+    std::vector<Vec3> wallForce_;
+    std::vector<WallTouch> touchBuffer_;
+
+    double maxRadius() const;
+    bool needsRebuild() const;
+    void rebuild();
+    void saveSprings();
+    void buildPairs();
+    void buildNearWalls();
+    void computeForces();
+    void pairForces();
+    void wallContactForces();
+    void kick(double halfStep);
+
+    // Key of pair p and whether its pairI_ particle is the key's A side.
+    SpringKey springKey(int i, int j, bool& iIsA) const;
+};
+
+} // namespace dem

@@ -1,0 +1,74 @@
+#include "WallSet.H"
+
+namespace dem
+{
+
+int WallSet::addPlane
+(
+    const PlaneWall& w, int material, const std::string& name
+)
+{
+    planes_.push_back(w);
+    planes_.back().normal.normalize();
+    entries_.push_back({Kind::plane, int(planes_.size()) - 1, material, name});
+    return size() - 1;
+}
+
+int WallSet::addCylinder
+(
+    const CylinderWall& w, int material, const std::string& name
+)
+{
+    cylinders_.push_back(w);
+    cylinders_.back().axis.normalize();
+    entries_.push_back
+    (
+        {Kind::cylinder, int(cylinders_.size()) - 1, material, name}
+    );
+    return size() - 1;
+}
+
+int WallSet::addCone(const ConeWall& w, int material, const std::string& name)
+{
+    cones_.push_back(w);
+    cones_.back().axis.normalize();
+    entries_.push_back({Kind::cone, int(cones_.size()) - 1, material, name});
+    return size() - 1;
+}
+
+double WallSet::gap(int wall, const Vec3& centre, double radius) const
+{
+    const Entry& e = entries_[wall];
+    switch (e.kind)
+    {
+        case Kind::plane: return planes_[e.index].gap(centre, radius);
+        case Kind::cylinder: return cylinders_[e.index].gap(centre, radius);
+        case Kind::cone: return cones_[e.index].gap(centre, radius);
+    }
+    return 0;
+}
+
+void WallSet::findTouches
+(
+    int wall,
+    const Vec3& centre,
+    double radius,
+    std::vector<WallTouch>& out
+) const
+{
+    const Entry& e = entries_[wall];
+    switch (e.kind)
+    {
+        case Kind::plane:
+            planes_[e.index].findTouches(centre, radius, out);
+            break;
+        case Kind::cylinder:
+            cylinders_[e.index].findTouches(centre, radius, out);
+            break;
+        case Kind::cone:
+            cones_[e.index].findTouches(centre, radius, out);
+            break;
+    }
+}
+
+} // namespace dem

@@ -1,0 +1,57 @@
+// Every wall of a scene, by kind, each with its material. Walls are numbered
+// globally (planes, then cylinders, cones, meshes) for contact histories and
+// the per-wall load.
+#pragma once
+
+#include "AnalyticWalls.H"
+
+#include <string>
+#include <vector>
+
+namespace dem
+{
+
+class WallSet
+{
+public:
+    enum class Kind { plane, cylinder, cone };
+
+    int addPlane(const PlaneWall& w, int material, const std::string& name);
+    int addCylinder
+    (
+        const CylinderWall& w, int material, const std::string& name
+    );
+    int addCone(const ConeWall& w, int material, const std::string& name);
+
+    int size() const { return int(entries_.size()); }
+    int material(int wall) const { return entries_[wall].material; }
+    const std::string& name(int wall) const { return entries_[wall].name; }
+
+    // Gap between the sphere and the wall (negative when touching); a
+    // large value when the sphere is nowhere near.
+    double gap(int wall, const Vec3& centre, double radius) const;
+
+    void findTouches
+    (
+        int wall,
+        const Vec3& centre,
+        double radius,
+        std::vector<WallTouch>& out
+    ) const;
+
+private:
+    struct Entry
+    {
+        Kind kind;
+        int index;      // into the vector of its kind
+        int material;
+        std::string name;
+    };
+
+    std::vector<Entry> entries_;
+    std::vector<PlaneWall> planes_;
+    std::vector<CylinderWall> cylinders_;
+    std::vector<ConeWall> cones_;
+};
+
+} // namespace dem
