@@ -50,6 +50,8 @@ public:
 
     Kind kind() const { return kind_; }
     int nSectors() const { return nSectors_; }
+    const Vec3& axisOrigin() const { return origin_; }
+    const Vec3& axis() const { return axis_; }
     double sectorAngle() const { return sectorAngle_; }
 
     // Number of non-identity transforms (ghost candidates); k in

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace dem
 {
@@ -46,8 +49,36 @@ System::System
     gravity_(gravity),
     timeStep_(timeStep),
     skin_(skin),
-    wallForce_(walls_.size(), Vec3::Zero())
-{}
+    wallForce_()
+{
+    if (periodic_.kind() == PeriodicBoundary::Kind::rotational)
+    {
+        axisCoreWall_ = walls_.addCylinder
+        (
+            {
+                periodic_.axisOrigin(), periodic_.axis(), 0,
+                -std::numeric_limits<double>::max(),
+                std::numeric_limits<double>::max(), false
+            },
+            WallSet::likeParticle, "axisCore"
+        );
+    }
+    wallForce_.assign(walls_.size(), Vec3::Zero());
+}
+
+void System::updateAxisCore(double rMax)
+{
+    if (axisCoreWall_ < 0)
+    {
+        return;
+    }
+    const double core = rMax*(1/std::sin(0.5*periodic_.sectorAngle()) - 1);
+    if (core > axisCoreRadius_)
+    {
+        axisCoreRadius_ = core;
+        walls_.setCylinderRadius(axisCoreWall_, core);
+    }
+}
 
 void System::addParticle
 (
@@ -182,6 +213,7 @@ void System::rebuild()
     }
 
     const double rMax = maxRadius();
+    updateAxisCore(rMax);
     periodic_.makeGhosts(p, 2*rMax + skin_);
     buildPairs();
     buildNearWalls();
@@ -217,6 +249,14 @@ void System::buildPairs()
     }
     const double range = 2*maxRadius() + skin_;
     double cell = range;
+    if (!lower.allFinite() || !upper.allFinite())
+    {
+        throw std::runtime_error
+        (
+            "DEM: a particle position is not finite at time "
+          + std::to_string(time_) + " s (the step is unstable)"
+        );
+    }
     const Vec3 extent = upper - lower;
     while
     (
@@ -592,8 +632,11 @@ void System::wallContactForces()
             ContactLoad load;
             hertzMindlin
             (
-                materials_.pair(p.material[i], walls_.material(t.wall)), k,
-                dt, spring, load
+                materials_.pair
+                (
+                    p.material[i], wallMaterial(t.wall, p.material[i])
+                ),
+                k, dt, spring, load
             );
             p.force[i] += load.forceOnI;
             p.torque[i] += load.torqueOnI;
@@ -649,8 +692,10 @@ double System::elasticEnergy() const
             {
                 energy += hertzEnergy
                 (
-                    materials_.pair(p.material[i], walls_.material(w))
-                        .effectiveYoungs,
+                    materials_.pair
+                    (
+                        p.material[i], wallMaterial(w, p.material[i])
+                    ).effectiveYoungs,
                     p.radius[i], t.overlap
                 );
             }

@@ -15,6 +15,12 @@
 // ghosts from the side of the smaller particle id) and carries the
 // tangential spring of every contact, also when a contact moves across a
 // periodic boundary.
+//
+// Near the axis of a rotational periodic sector a sphere would overlap its
+// own images in the neighbouring sectors (below rho = R/sin(theta/2)), which
+// no real vessel allows and which jams the sector. The system therefore
+// keeps an axis core: a cylinder of radius rMax (1/sin(theta/2) - 1) about
+// the axis that particles meet as they would meet another particle.
 #pragma once
 
 #include "Material.H"
@@ -80,6 +86,9 @@ public:
     const Vec3& gravity() const { return gravity_; }
     void setTime(double t, long steps) { time_ = t; stepCount_ = steps; }
 
+    // Radius of the axis core (0 without rotational periodicity).
+    double axisCoreRadius() const { return axisCoreRadius_; }
+
     // Diagnostics
     long nRebuilds() const { return nRebuilds_; }
     std::size_t nPairs() const { return pairI_.size(); }
@@ -141,6 +150,9 @@ private:
     std::vector<int> nearWallStart_;
     std::vector<int> nearWall_;
 
+    int axisCoreWall_ = -1;
+    double axisCoreRadius_ = 0;
+
     std::vector<Vec3> positionAtBuild_;
     bool listValid_ = false;
     bool forcesValid_ = false;
@@ -168,6 +180,12 @@ private:
     std::vector<WallTouch> touchBuffer_;
 
     double maxRadius() const;
+    void updateAxisCore(double rMax);
+    int wallMaterial(int wall, int particleMaterial) const
+    {
+        const int m = walls_.material(wall);
+        return m == WallSet::likeParticle ? particleMaterial : m;
+    }
     bool needsRebuild() const;
     void rebuild();
     void saveSprings();

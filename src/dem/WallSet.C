@@ -36,6 +36,11 @@ int WallSet::addCone(const ConeWall& w, int material, const std::string& name)
     return size() - 1;
 }
 
+void WallSet::setCylinderRadius(int wall, double radius)
+{
+    cylinders_[entries_[wall].index].radius = radius;
+}
+
 double WallSet::gap(int wall, const Vec3& centre, double radius) const
 {
     const Entry& e = entries_[wall];

@@ -23,6 +23,10 @@ public:
     );
     int addCone(const ConeWall& w, int material, const std::string& name);
 
+    // Material of a wall; `likeParticle` (-1) makes the wall meet each
+    // particle with the particle's own material, as another particle would.
+    static constexpr int likeParticle = -1;
+
     int size() const { return int(entries_.size()); }
     int material(int wall) const { return entries_[wall].material; }
     const std::string& name(int wall) const { return entries_[wall].name; }
@@ -30,6 +34,9 @@ public:
     // Gap between the sphere and the wall (negative when touching); a
     // large value when the sphere is nowhere near.
     double gap(int wall, const Vec3& centre, double radius) const;
+
+    // Resizes cylinder wall `wall` (the periodic axis core).
+    void setCylinderRadius(int wall, double radius);
 
     void findTouches
     (

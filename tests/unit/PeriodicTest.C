@@ -1,0 +1,248 @@
+// Periodic boundaries (SPEC §6): a particle crossing the cyclic faces of a
+// sector keeps its speed and angular momentum about the axis; contacts
+// across the faces give the same collision as inside the sector, springs
+// included; the axis region loses nothing; with e = 1 and no friction a
+// dense periodic system conserves energy.
+#include "TestScenes.H"
+
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace dem;
+
+namespace
+{
+
+const int nSectors = 8;
+
+PeriodicBoundary sector()
+{
+    return PeriodicBoundary::rotational
+    (
+        Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), nSectors
+    );
+}
+
+Vec3 atAzimuth(double rho, double phi, double z)
+{
+    return Vec3(rho*std::cos(phi), rho*std::sin(phi), z);
+}
+
+Vec3 tangential(double phi)
+{
+    return Vec3(-std::sin(phi), std::cos(phi), 0);
+}
+
+double angularMomentumZ(const ParticleStore& p)
+{
+    double l = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        const Vec3& x = p.position[i];
+        const Vec3& v = p.velocity[i];
+        l += p.mass[i]*(x.x()*v.y() - x.y()*v.x())
+           + p.inertia[i]*p.angularVelocity[i].z();
+    }
+    return l;
+}
+
+// Two spheres approaching along the circle of radius rho, meeting at
+// azimuth phiMeet, with an oblique offset so friction spins them.
+System seamCollision(double phiMeet, double skinFactor)
+{
+    Material p = test::dri(0.5);
+    p.slidingFriction = 0.5;
+    p.rollingFriction = 0.05;
+    const double r = 0.004, rho = 0.3;
+    System system
+    (
+        MaterialTable({p}, {}, "test"), WallSet(), sector(), Vec3::Zero(),
+        0.05*test::rayleighTime(p, r), skinFactor*r
+    );
+    const double halfGap = 1.2*r/rho;    // angle to each centre
+    const Vec3 lift(0, 0, 0.8*r);        // oblique: centres offset in z
+    system.addParticle
+    (
+        1, atAzimuth(rho, phiMeet - halfGap, 0),
+        0.5*tangential(phiMeet - halfGap), Vec3::Zero(), r, 0, 0
+    );
+    system.addParticle
+    (
+        2, atAzimuth(rho, phiMeet + halfGap, 0) + lift,
+        -0.5*tangential(phiMeet + halfGap), Vec3::Zero(), r, 0, 0
+    );
+    return system;
+}
+
+} // namespace
+
+TEST(RotationalPeriodic, crossingKeepsSpeedSpinAndAngularMomentum)
+{
+    const Material p = test::dri();
+    const double r = 0.004;
+    System system
+    (
+        MaterialTable({p}, {}, "test"), WallSet(), sector(), Vec3::Zero(),
+        1e-4, 0.5*r
+    );
+    const Vec3 x0 = atAzimuth(0.2, 0.7, 0.05);
+    const Vec3 v0 = 3.0*tangential(0.7) + Vec3(0.1, 0, 0.2);
+    const Vec3 w0(5, -2, 7);
+    system.addParticle(7, x0, v0, w0, r, 0, 0);
+    const ParticleStore& ps = system.particles();
+    const double l0 = angularMomentumZ(ps);
+
+    int wraps = 0;
+    for (int n = 0; n < 3000; ++n)
+    {
+        system.step();
+        wraps = std::max(wraps, ps.image[0].x());
+    }
+    EXPECT_GE(wraps, 2);
+    EXPECT_NEAR(ps.velocity[0].norm(), v0.norm(), 1e-12*v0.norm());
+    EXPECT_NEAR(angularMomentumZ(ps), l0, 1e-10*std::abs(l0));
+    EXPECT_NEAR(ps.angularVelocity[0].norm(), w0.norm(), 1e-12*w0.norm());
+    EXPECT_NEAR(ps.angularVelocity[0].z(), w0.z(), 1e-12*w0.norm());
+    // Axial position and height are untouched by the rotation.
+    EXPECT_NEAR(ps.position[0].z(), x0.z() + v0.z()*system.time(), 1e-12);
+    EXPECT_LT(system.periodic().distanceToDomain(ps.position[0]), 0.02);
+}
+
+TEST(RotationalPeriodic, collisionAcrossTheSeamEqualsOneInsideTheSector)
+{
+    const double sectorAngle = 2*M_PI/nSectors;
+    // The same oblique, frictional collision at the seam (azimuth 0) and in
+    // the middle of the sector; the tight skin rebuilds the list, and wraps
+    // particles, several times during the contact, so the tangential
+    // springs must be carried across the seam.
+    System atSeam = seamCollision(0.0, 0.02);
+    System inside = seamCollision(0.5*sectorAngle, 0.02);
+    const double l0 = angularMomentumZ(atSeam.particles());
+    for (int n = 0; n < 4000; ++n)
+    {
+        atSeam.step();
+        inside.step();
+    }
+    EXPECT_GT(atSeam.nRebuilds(), 10);
+
+    const ParticleStore& a = atSeam.particles();
+    const ParticleStore& b = inside.particles();
+    ASSERT_EQ(a.nLocal, 2u);
+    // Compare in the frame of each collision: radial, tangential and axial
+    // components of velocity and spin of particle id 1 and id 2.
+    for (const Label id : {1, 2})
+    {
+        const int ia = a.id[0] == id ? 0 : 1;
+        const int ib = b.id[0] == id ? 0 : 1;
+        const double phiA = std::atan2(a.position[ia].y(), a.position[ia].x());
+        const double phiB = std::atan2(b.position[ib].y(), b.position[ib].x());
+        const Eigen::Matrix3d toA =
+            Eigen::AngleAxisd(-phiA, Vec3::UnitZ()).toRotationMatrix();
+        const Eigen::Matrix3d toB =
+            Eigen::AngleAxisd(-phiB, Vec3::UnitZ()).toRotationMatrix();
+        const Vec3 va = toA*a.velocity[ia], vb = toB*b.velocity[ib];
+        const Vec3 wa = toA*a.angularVelocity[ia];
+        const Vec3 wb = toB*b.angularVelocity[ib];
+        EXPECT_LT((va - vb).norm(), 1e-9) << "id " << id;
+        EXPECT_LT((wa - wb).norm(), 1e-6*wb.norm()) << "id " << id;
+        EXPECT_GT(wb.norm(), 1.0) << "friction spun the spheres";
+    }
+    const double scale = a.mass[0]*0.5*0.3;
+    EXPECT_NEAR(angularMomentumZ(a), l0, 1e-12*scale);
+}
+
+TEST(RotationalPeriodic, particlesAtTheAxisAreNotLostNorJammed)
+{
+    // Spheres dropped onto a floor around the axis of the sector settle
+    // without loss, overlap or blow-up, held off the axis by the core.
+    const Material p = test::dri(), w = test::steel();
+    const double r = 0.004;
+    System system
+    (
+        test::particleAndWall(p, w), test::floorOnly(1), sector(),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, r), 0.5*r
+    );
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const double sectorAngle = 2*M_PI/nSectors;
+    int id = 0;
+    for (int layer = 0; layer < 6; ++layer)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            const double rho = 2.7*r + 3*r*k;
+            const double phi = sectorAngle*(0.2 + 0.6*unit(random));
+            system.addParticle
+            (
+                id++, atAzimuth(rho, phi, r + 3*r*layer), Vec3::Zero(),
+                Vec3::Zero(), r, 0, 0
+            );
+        }
+    }
+    system.advance(20000);
+    const ParticleStore& ps = system.particles();
+    ASSERT_EQ(ps.nLocal, 18u);
+    double maxSpeed = 0;
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        ASSERT_TRUE(ps.position[i].allFinite());
+        EXPECT_GT(ps.position[i].z(), 0.9*r);
+        maxSpeed = std::max(maxSpeed, ps.velocity[i].norm());
+    }
+    EXPECT_LT(maxSpeed, 0.01);
+    EXPECT_NEAR(system.axisCoreRadius(), r*(1/std::sin(M_PI/8) - 1), 1e-12);
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        for (std::size_t j = 0; j < ps.nLocal; ++j)
+        {
+            const double d = (ps.position[i] - ps.position[j]).norm();
+            if (i != j)
+            {
+                EXPECT_GT(d, 1.98*r) << "deep overlap";
+            }
+        }
+    }
+}
+
+TEST(TranslationalPeriodic, elasticFrictionlessDenseSystemConservesEnergy)
+{
+    // e = 1, mu_s = mu_r = 0, no gravity: kinetic plus Hertz elastic energy
+    // is conserved by velocity Verlet up to its O(dt^2) error.
+    Material p = test::dri(1.0);
+    p.slidingFriction = 0;
+    p.rollingFriction = 0;
+    const double r = 0.0025, spacing = 2.04*r;
+    const int nPerSide = 7;
+    const double length = nPerSide*spacing;
+    System system
+    (
+        MaterialTable({p}, {}, "test"), WallSet(),
+        PeriodicBoundary::translational
+        (
+            Vec3::Zero(), Vec3::Constant(length), {{true, true, true}}
+        ),
+        Vec3::Zero(), 0.1*test::rayleighTime(p, r), 0.3*r
+    );
+    std::mt19937 random(11);
+    std::normal_distribution<double> gauss(0, 0.5);
+    int id = 0;
+    for (int i = 0; i < nPerSide; ++i)
+    for (int j = 0; j < nPerSide; ++j)
+    for (int k = 0; k < nPerSide; ++k)
+    {
+        system.addParticle
+        (
+            id++, Vec3(i + 0.5, j + 0.5, k + 0.5)*spacing,
+            Vec3(gauss(random), gauss(random), gauss(random)),
+            Vec3::Zero(), r, 0, 0
+        );
+    }
+    system.step();
+    const double e0 =
+        system.particles().kineticEnergy() + system.elasticEnergy();
+    system.advance(100000);
+    const double e1 =
+        system.particles().kineticEnergy() + system.elasticEnergy();
+    EXPECT_GT(system.nContacts(), 10u);
+    EXPECT_NEAR(e1, e0, 1e-3*e0);
+}
