@@ -16,16 +16,26 @@
 //                ct = -2 sqrt(5/6) beta sqrt(St m*),
 //                dt the tangential overlap accumulated over the contact's
 //                life (dt += vt dt each step, turned into the current
-//                tangent plane keeping its length); if |Ft| > mu_s |Fn| the
-//                force is put on the Coulomb cone, Ft = mu_s |Fn| t, and the
-//                spring is reset to dt = -Ft/St (the sliding force is then
-//                the spring's alone, so spring plus damping never exceeds
-//                mu_s |Fn|).
+//                tangent plane keeping its length); if the spring force
+//                St |dt| exceeds mu_s |Fn| the contact slides: the spring is
+//                reset onto the Coulomb cone, St |dt| = mu_s |Fn|, and the
+//                force is the spring's alone; else spring plus damping,
+//                capped at mu_s |Fn|. Either way |Ft| <= mu_s |Fn|.
 //   torque       Ti = -Ri n x Ft on i and Tj = -Rj n x Ft on j (the force on
 //                j is -Ft, applied at +Rj n).
-//   rolling      Tr,i = -mu_r |Fn| Ri w_rel/|w_rel|, Tr,j = +mu_r |Fn| Rj
-//                w_rel/|w_rel|, w_rel = wi - wj; scaled down when one step
-//                of it alone would reverse w_rel, so a heap comes to rest.
+//   rolling      Tr,i = -mu_r |Fn| Rr w_rel/|w_rel| = -Tr,j, w_rel = wi - wj,
+//                with the rolling arm Rr = Ri for a wall (the paper's
+//                -mu_r |Fn| Ri w_rel/|w_rel|) and Rr = 2 R* for two
+//                particles: that equals Ri for equal spheres, and unlike
+//                Ri on i with Rj on j it keeps the torque pair dissipative,
+//                Tr,i.wi + Tr,j.wj = -mu_r |Fn| Rr |w_rel| <= 0 (with Ri
+//                and Rj, two co-rotating unequal spheres gain energy and a
+//                heap of a size mix creeps). Returned apart from the
+//                other torques, because the integrator limits the sum of a
+//                particle's rolling torques so that one step of it never
+//                reverses the particle's spin (System.H): a contact-by-
+//                contact limit lets several contacts together overshoot,
+//                and a resting heap then jitters.
 #pragma once
 
 #include "Material.H"
@@ -45,9 +55,9 @@ struct ContactKinematics
     double effectiveMass;   // m*
     double armI;            // Ri, lever of the contact point on i
     double armJ;            // Rj, 0 for a wall
+    double rollingArm;      // Rr: 2 R* for two particles, Ri for a wall
     Vec3 contactVelocity;   // vc, see above
     Vec3 relativeSpin;      // wi - wj
-    double rollingCompliance;   // Ri/Ii + Rj/Ij (Rj/Ij = 0 for a wall)
 };
 
 // Forces and torques of one contact.
@@ -56,6 +66,9 @@ struct ContactLoad
     Vec3 forceOnI;          // the force on j is -forceOnI
     Vec3 torqueOnI;
     Vec3 torqueOnJ;
+    Vec3 rollingTorqueOnI;
+    Vec3 rollingTorqueOnJ;
+    double rollingLimit;    // mu_r |Fn| Rr, also when nothing rolls
     double normalForce;     // |Fn| after the clamp
 };
 
@@ -99,13 +112,26 @@ inline void hertzMindlin
 
     const double st = 8*c.effectiveShear*rootRd;
     const double ct = dampingFactor*std::sqrt(st*k.effectiveMass);
-    Vec3 ft = -st*tangentialOverlap - ct*vt;
     const double ftLimit = c.slidingFriction*fnMag;
-    const double ftMag2 = ft.squaredNorm();
-    if (ftMag2 > ftLimit*ftLimit)
+    Vec3 ft = -st*tangentialOverlap;
+    const double springMag2 = ft.squaredNorm();
+    if (springMag2 > ftLimit*ftLimit)
     {
-        ft *= ftLimit/std::sqrt(ftMag2);
+        // Sliding: the spring is put back on the Coulomb cone.
+        ft *= ftLimit/std::sqrt(springMag2);
         tangentialOverlap = -ft/st;
+    }
+    else
+    {
+        // Sticking: spring plus damping, capped at the Coulomb limit
+        // without storing the damping part in the spring (that would turn
+        // dissipated work into elastic energy and let a resting heap creep).
+        ft -= ct*vt;
+        const double ftMag2 = ft.squaredNorm();
+        if (ftMag2 > ftLimit*ftLimit)
+        {
+            ft *= ftLimit/std::sqrt(ftMag2);
+        }
     }
 
     load.forceOnI = fnMag*n + ft;
@@ -115,20 +141,17 @@ inline void hertzMindlin
     load.normalForce = fnMag;
 
     // Rolling friction
+    load.rollingLimit = c.rollingFriction*fnMag*k.rollingArm;
     const double spin = k.relativeSpin.norm();
-    if (spin > 0 && c.rollingFriction > 0)
+    if (spin > 0 && load.rollingLimit > 0)
     {
-        double rollingForce = c.rollingFriction*fnMag;
-        // One step of this torque alone changes |w_rel| by
-        // dt rollingForce (Ri/Ii + Rj/Ij): never more than |w_rel|.
-        const double spinChange = dt*rollingForce*k.rollingCompliance;
-        if (spinChange > spin)
-        {
-            rollingForce *= spin/spinChange;
-        }
-        const Vec3 spinDirection = k.relativeSpin/spin;
-        load.torqueOnI -= rollingForce*k.armI*spinDirection;
-        load.torqueOnJ += rollingForce*k.armJ*spinDirection;
+        load.rollingTorqueOnI = -load.rollingLimit/spin*k.relativeSpin;
+        load.rollingTorqueOnJ = -load.rollingTorqueOnI;
+    }
+    else
+    {
+        load.rollingTorqueOnI.setZero();
+        load.rollingTorqueOnJ.setZero();
     }
 }
 

@@ -24,6 +24,8 @@ void ParticleStore::addLocal
     angularVelocity.push_back(omega);
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    rollingTorque.push_back(Vec3::Zero());
+    rollingLimit.push_back(0);
     radius.push_back(r);
     mass.push_back(m);
     inertia.push_back(0.4*m*r*r);
@@ -44,6 +46,8 @@ void ParticleStore::removeLocal(std::size_t i)
     angularVelocity[i] = angularVelocity[last];
     force[i] = force[last];
     torque[i] = torque[last];
+    rollingTorque[i] = rollingTorque[last];
+    rollingLimit[i] = rollingLimit[last];
     radius[i] = radius[last];
     mass[i] = mass[last];
     inertia[i] = inertia[last];
@@ -58,6 +62,8 @@ void ParticleStore::removeLocal(std::size_t i)
     angularVelocity.pop_back();
     force.pop_back();
     torque.pop_back();
+    rollingTorque.pop_back();
+    rollingLimit.pop_back();
     radius.pop_back();
     mass.pop_back();
     inertia.pop_back();
@@ -76,6 +82,8 @@ void ParticleStore::clearGhosts()
     angularVelocity.resize(nLocal);
     force.resize(nLocal);
     torque.resize(nLocal);
+    rollingTorque.resize(nLocal);
+    rollingLimit.resize(nLocal);
     radius.resize(nLocal);
     mass.resize(nLocal);
     inertia.resize(nLocal);
@@ -100,6 +108,10 @@ void ParticleStore::addGhost
     angularVelocity.push_back(omega);
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    rollingTorque.push_back(Vec3::Zero());
+    rollingLimit.push_back(0);
+    rollingTorque.push_back(Vec3::Zero());
+    rollingLimit.push_back(0);
     radius.push_back(radius[owner]);
     mass.push_back(mass[owner]);
     inertia.push_back(inertia[owner]);

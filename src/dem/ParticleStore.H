@@ -38,6 +38,8 @@ struct ParticleStore
     std::vector<Vec3> angularVelocity;
     std::vector<Vec3> force;
     std::vector<Vec3> torque;
+    std::vector<Vec3> rollingTorque;    // rolling friction, kept apart
+    std::vector<double> rollingLimit;   // sum of mu_r |Fn| Rr of contacts
     std::vector<double> radius;
     std::vector<double> mass;
     std::vector<double> inertia;        // 2/5 m r^2 (solid sphere)

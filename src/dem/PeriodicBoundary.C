@@ -259,6 +259,8 @@ void PeriodicBoundary::foldGhostLoads(ParticleStore& p) const
         const int k = p.ghostTransform[g];
         p.force[owner] += inverseTransformVector(k, p.force[i]);
         p.torque[owner] += inverseTransformVector(k, p.torque[i]);
+        p.rollingTorque[owner] += inverseTransformVector(k, p.rollingTorque[i]);
+        p.rollingLimit[owner] += p.rollingLimit[i];
     }
 }
 

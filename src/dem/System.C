@@ -425,7 +425,28 @@ void System::kick(double halfStep)
     for (std::size_t i = 0; i < n; ++i)
     {
         p.velocity[i] += halfStep/p.mass[i]*p.force[i];
-        p.angularVelocity[i] += halfStep/p.inertia[i]*p.torque[i];
+        Vec3& w = p.angularVelocity[i];
+        w += halfStep/p.inertia[i]*p.torque[i];
+        if (w.norm() <= halfStep/p.inertia[i]*p.rollingLimit[i])
+        {
+            // Static rolling friction: the contacts' resistance can stop
+            // the spin within this half step, so it holds the particle
+            // with a torque below its limit.
+            w.setZero();
+        }
+        else
+        {
+            const Vec3& rolling = p.rollingTorque[i];
+            const double rollingMagnitude = rolling.norm();
+            if (rollingMagnitude > 0)
+            {
+                const double change = halfStep/p.inertia[i]*rollingMagnitude;
+                const Vec3 direction = rolling/rollingMagnitude;
+                const double opposed = -w.dot(direction);
+                w += (opposed > 0 ? std::min(change, opposed) : change)
+                    *direction;
+            }
+        }
     }
 }
 
@@ -469,6 +490,8 @@ void System::computeForces()
     {
         p.force[i] = i < p.nLocal ? Vec3(p.mass[i]*gravity_) : Vec3::Zero();
         p.torque[i].setZero();
+        p.rollingTorque[i].setZero();
+        p.rollingLimit[i] = 0;
     }
     pairForces();
     periodic_.foldGhostLoads(p);
@@ -503,11 +526,11 @@ void System::pairForces()
         k.effectiveMass = p.mass[i]*p.mass[j]/(p.mass[i] + p.mass[j]);
         k.armI = ri;
         k.armJ = rj;
+        k.rollingArm = 2*k.effectiveRadius;
         k.contactVelocity = p.velocity[i] - p.velocity[j]
           - (ri*p.angularVelocity[i] + rj*p.angularVelocity[j])
            .cross(k.normal);
         k.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
-        k.rollingCompliance = ri/p.inertia[i] + rj/p.inertia[j];
 
         ContactLoad load;
         hertzMindlin
@@ -517,10 +540,14 @@ void System::pairForces()
         );
         p.force[i] += load.forceOnI;
         p.torque[i] += load.torqueOnI;
+        p.rollingTorque[i] += load.rollingTorqueOnI;
+        p.rollingLimit[i] += load.rollingLimit;
         if (pairReaction_[q])
         {
             p.force[j] -= load.forceOnI;
             p.torque[j] += load.torqueOnJ;
+            p.rollingTorque[j] += load.rollingTorqueOnJ;
+            p.rollingLimit[j] += load.rollingLimit;
         }
     }
 }
@@ -618,10 +645,10 @@ void System::wallContactForces()
             k.effectiveMass = p.mass[i];
             k.armI = ri;
             k.armJ = 0;
+            k.rollingArm = ri;
             k.contactVelocity =
                 p.velocity[i] - ri*p.angularVelocity[i].cross(k.normal);
             k.relativeSpin = p.angularVelocity[i];
-            k.rollingCompliance = ri/p.inertia[i];
 
             Vec3 scratch = Vec3::Zero();
             Vec3& spring = t.slot >= 0 ? h.tangentialOverlap[t.slot] : scratch;
@@ -640,6 +667,8 @@ void System::wallContactForces()
             );
             p.force[i] += load.forceOnI;
             p.torque[i] += load.torqueOnI;
+            p.rollingTorque[i] += load.rollingTorqueOnI;
+            p.rollingLimit[i] += load.rollingLimit;
             wallForce_[t.wall] -= load.forceOnI;
         }
     }
@@ -776,12 +805,17 @@ void System::checkpoint()
 
 void System::setLoads
 (
-    const std::vector<Vec3>& force, const std::vector<Vec3>& torque
+    const std::vector<Vec3>& force,
+    const std::vector<Vec3>& torque,
+    const std::vector<Vec3>& rollingTorque,
+    const std::vector<double>& rollingLimit
 )
 {
     particles_.clearGhosts();
     particles_.force = force;
     particles_.torque = torque;
+    particles_.rollingTorque = rollingTorque;
+    particles_.rollingLimit = rollingLimit;
     forcesValid_ = true;
 }
 

@@ -10,17 +10,14 @@
 //   F, T = gravity + contacts               (SPEC §2 contact law)
 //   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
 //
-// The neighbour list is a Verlet list of pairs closer than ri + rj + skin,
-// found with a cell list; it holds each physical pair once (pairs with
-// ghosts from the side of the smaller particle id) and carries the
-// tangential spring of every contact, also when a contact moves across a
-// periodic boundary.
-//
-// Near the axis of a rotational periodic sector a sphere would overlap its
-// own images in the neighbouring sectors (below rho = R/sin(theta/2)), which
-// no real vessel allows and which jams the sector. The system therefore
-// keeps an axis core: a cylinder of radius rMax (1/sin(theta/2) - 1) about
-// the axis that particles meet as they would meet another particle.
+// Rolling friction acts per particle after the other torques in each half
+// kick: if the sum of its contacts' limits mu_r |Fn| Rr can stop the spin
+// within the half step, the spin is set to zero (static rolling friction,
+// with a torque below the limit); otherwise the sum of the contacts'
+// directional torques Tr acts, bringing the spin component along -Tr to
+// zero at most, never past it. So the torque never exceeds its limit, never
+// reverses the rolling, and a resting heap comes to rest instead of
+// jittering (SPEC §2).
 #pragma once
 
 #include "Material.H"
@@ -122,7 +119,10 @@ public:
     // Forces and torques of the local particles from a restart file.
     void setLoads
     (
-        const std::vector<Vec3>& force, const std::vector<Vec3>& torque
+        const std::vector<Vec3>& force,
+        const std::vector<Vec3>& torque,
+        const std::vector<Vec3>& rollingTorque,
+        const std::vector<double>& rollingLimit
     );
 
 private:

@@ -1,0 +1,283 @@
+#include "Insertion.H"
+#include "InputError.H"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace dem
+{
+
+bool InsertionRegion::randomPoint
+(
+    std::mt19937_64& random, double r, Vec3& point
+) const
+{
+    std::uniform_real_distribution<double> unit(0, 1);
+    if (shape == Shape::box)
+    {
+        const Vec3 lo = lower + Vec3::Constant(r);
+        const Vec3 hi = upper - Vec3::Constant(r);
+        if ((hi - lo).minCoeff() < 0)
+        {
+            return false;
+        }
+        for (int d = 0; d < 3; ++d)
+        {
+            point[d] = lo[d] + unit(random)*(hi[d] - lo[d]);
+        }
+        return true;
+    }
+    const double rhoMax = radius - r;
+    if (rhoMax < 0 || length < 2*r)
+    {
+        return false;
+    }
+    // Uniform over the disc: rho = rhoMax sqrt(u).
+    const double rho = rhoMax*std::sqrt(unit(random));
+    const double phi = 2*pi*unit(random);
+    const double s = r + unit(random)*(length - 2*r);
+    const Vec3 e1 = axis.unitOrthogonal();
+    const Vec3 e2 = axis.cross(e1);
+    point = base + s*axis + rho*(std::cos(phi)*e1 + std::sin(phi)*e2);
+    return true;
+}
+
+double InsertionRegion::volume() const
+{
+    if (shape == Shape::box)
+    {
+        return (upper - lower).prod();
+    }
+    return pi*radius*radius*length;
+}
+
+Inserter::Inserter
+(
+    std::string name,
+    InsertionRegion region,
+    std::vector<SizeClass> classes,
+    double massFlowRate,
+    double startTime,
+    double endTime,
+    const Vec3& velocity,
+    std::uint64_t seed
+)
+:
+    name_(std::move(name)),
+    region_(std::move(region)),
+    classes_(std::move(classes)),
+    massFlowRate_(massFlowRate),
+    startTime_(startTime),
+    endTime_(endTime),
+    velocity_(velocity),
+    random_(seed),
+    classMass_(classes_.size(), 0)
+{
+    region_.axis.normalize();
+}
+
+double Inserter::insertedMass() const
+{
+    double sum = 0;
+    for (const double m : classMass_)
+    {
+        sum += m;
+    }
+    return sum;
+}
+
+double Inserter::targetMass(double t) const
+{
+    const double end = std::min(t, endTime_);
+    return end > startTime_ ? massFlowRate_*(end - startTime_) : 0;
+}
+
+int Inserter::nextClass(double target) const
+{
+    int best = 0;
+    double bestDeficit = -std::numeric_limits<double>::max();
+    for (std::size_t c = 0; c < classes_.size(); ++c)
+    {
+        const double deficit = classes_[c].massFraction*target - classMass_[c];
+        if (deficit > bestDeficit)
+        {
+            bestDeficit = deficit;
+            best = int(c);
+        }
+    }
+    return best;
+}
+
+double Inserter::particleMass(const System& system, int c) const
+{
+    const SizeClass& sc = classes_[c];
+    return system.materials().material(sc.material).density*pi/6
+          *std::pow(sc.diameter, 3);
+}
+
+bool Inserter::fits
+(
+    const System& system,
+    const std::vector<int>& nearby,
+    double largestRadius,
+    const Vec3& x,
+    double r
+) const
+{
+    const ParticleStore& p = system.particles();
+    const PeriodicBoundary& periodic = system.periodic();
+
+    // The candidate and, near a periodic boundary, its images.
+    Vec3 copies[32];
+    int nCopies = 0;
+    copies[nCopies++] = x;
+    if (periodic.kind() != PeriodicBoundary::Kind::none)
+    {
+        for (int k = 0; k < periodic.nTransforms() && nCopies < 32; ++k)
+        {
+            const Vec3 y = periodic.transformPoint(k, x);
+            if (periodic.distanceToDomain(y) < r + largestRadius)
+            {
+                copies[nCopies++] = y;
+            }
+        }
+    }
+    for (const int j : nearby)
+    {
+        const double reach = r + p.radius[j];
+        for (int c = 0; c < nCopies; ++c)
+        {
+            if ((copies[c] - p.position[j]).squaredNorm() < reach*reach)
+            {
+                return false;
+            }
+        }
+    }
+    const WallSet& walls = system.walls();
+    for (int w = 0; w < walls.size(); ++w)
+    {
+        if (walls.gap(w, x, r) < 0)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+int Inserter::insertDue(System& system, Label& nextId)
+{
+    const double target = targetMass(system.time());
+    double total = insertedMass();
+    if (total + 0.5*particleMass(system, nextClass(target)) > target)
+    {
+        return 0;
+    }
+
+    // Every local particle is a candidate neighbour: a candidate's periodic
+    // images may reach anywhere near the boundaries, and this runs only
+    // when a particle is due.
+    const ParticleStore& p = system.particles();
+    std::vector<int> nearby(p.nLocal);
+    double largestRadius = 0;
+    for (std::size_t i = 0; i < nearby.size(); ++i)
+    {
+        nearby[i] = int(i);
+        largestRadius = std::max(largestRadius, p.radius[i]);
+    }
+    for (const SizeClass& sc : classes_)
+    {
+        largestRadius = std::max(largestRadius, 0.5*sc.diameter);
+    }
+
+    const int maxAttempts = 200;
+    int nInserted = 0;
+    while (true)
+    {
+        const int c = nextClass(target);
+        const SizeClass& sc = classes_[c];
+        const double r = 0.5*sc.diameter;
+        const double m = particleMass(system, c);
+        if (total + 0.5*m > target)
+        {
+            break;
+        }
+        bool placed = false;
+        for (int attempt = 0; attempt < maxAttempts && !placed; ++attempt)
+        {
+            Vec3 x;
+            if (!region_.randomPoint(random_, r, x))
+            {
+                throw InputError
+                (
+                    "insertion", name_,
+                    "region too small for class " + sc.name
+                );
+            }
+            if (fits(system, nearby, largestRadius, x, r))
+            {
+                system.addParticle
+                (
+                    nextId++, x, velocity_, Vec3::Zero(), r, sc.material, c
+                );
+                nearby.push_back(int(p.nLocal) - 1);
+                classMass_[c] += m;
+                total += m;
+                ++insertedCount_;
+                ++nInserted;
+                placed = true;
+            }
+        }
+        if (!placed)
+        {
+            ++nDeferred_;
+            break;
+        }
+    }
+    return nInserted;
+}
+
+std::string Inserter::state() const
+{
+    std::ostringstream os;
+    os << insertedCount_ << ' ' << nDeferred_ << ' ' << classMass_.size();
+    char buffer[64];
+    for (const double m : classMass_)
+    {
+        std::snprintf(buffer, sizeof(buffer), " %a", m);
+        os << buffer;
+    }
+    os << ' ' << random_;
+    return os.str();
+}
+
+void Inserter::setState(const std::string& text)
+{
+    std::istringstream is(text);
+    std::size_t nClasses = 0;
+    is >> insertedCount_ >> nDeferred_ >> nClasses;
+    if (!is || nClasses != classMass_.size())
+    {
+        throw InputError
+        (
+            "restart state", name_,
+            "inserter state does not match its size classes"
+        );
+    }
+    for (double& m : classMass_)
+    {
+        std::string token;
+        is >> token;
+        m = std::strtod(token.c_str(), nullptr);
+    }
+    is >> random_;
+    if (!is)
+    {
+        throw InputError("restart state", name_, "unreadable inserter state");
+    }
+}
+
+} // namespace dem

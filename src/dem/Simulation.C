@@ -1,0 +1,379 @@
+#include "Simulation.H"
+#include "InputError.H"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace dem
+{
+
+namespace
+{
+
+const char* const stateHeader = "burdenFoamDemState 1";
+
+// Exact text form of a double, and its reader.
+std::string hex(double value)
+{
+    char buffer[40];
+    std::snprintf(buffer, sizeof(buffer), "%a", value);
+    return buffer;
+}
+
+double readHex(std::istream& is)
+{
+    std::string token;
+    is >> token;
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (token.empty() || *end != '\0')
+    {
+        is.setstate(std::ios::failbit);
+    }
+    return value;
+}
+
+void writeVec(std::ostream& os, const Vec3& v)
+{
+    os << ' ' << hex(v.x()) << ' ' << hex(v.y()) << ' ' << hex(v.z());
+}
+
+Vec3 readVec(std::istream& is)
+{
+    const double x = readHex(is);
+    const double y = readHex(is);
+    const double z = readHex(is);
+    return Vec3(x, y, z);
+}
+
+void expectWord(std::istream& is, const std::string& word, const std::string& file)
+{
+    std::string token;
+    is >> token;
+    if (token != word)
+    {
+        throw InputError
+        (
+            file, word, "expected '" + word + "', found '" + token + "'"
+        );
+    }
+}
+
+} // namespace
+
+Simulation::Simulation
+(
+    System system,
+    std::vector<Inserter> inserters,
+    std::vector<Sink> sinks,
+    const Vec3& domainLower,
+    const Vec3& domainUpper
+)
+:
+    system_(std::move(system)),
+    inserters_(std::move(inserters)),
+    sinks_(std::move(sinks)),
+    domainLower_(domainLower),
+    domainUpper_(domainUpper)
+{
+    const ParticleStore& p = system_.particles();
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        nextId_ = std::max(nextId_, p.id[i] + 1);
+    }
+}
+
+void Simulation::setInitialFromPresent()
+{
+    initialCount_ = long(system_.particles().nLocal);
+    initialMass_ = system_.particles().totalMass();
+}
+
+void Simulation::step()
+{
+    for (Inserter& inserter : inserters_)
+    {
+        inserter.insertDue(system_, nextId_);
+    }
+    system_.step();
+    drainAndCheck();
+}
+
+void Simulation::drainAndCheck()
+{
+    const ParticleStore& p = system_.particles();
+    std::vector<std::size_t> removed;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        const Vec3& x = p.position[i];
+        bool drained = false;
+        for (Sink& sink : sinks_)
+        {
+            if (sink.contains(x))
+            {
+                ++sink.count;
+                sink.mass += p.mass[i];
+                removed.push_back(i);
+                drained = true;
+                break;
+            }
+        }
+        const bool outside =
+            (x.array() < domainLower_.array()).any()
+         || (x.array() > domainUpper_.array()).any();
+        if (!drained && (outside || !x.allFinite()))
+        {
+            std::ostringstream msg;
+            msg << "DEM: particle " << p.id[i] << " left the domain at ("
+                << x.transpose() << ") at time " << system_.time()
+                << " s without passing a sink; domain box ("
+                << domainLower_.transpose() << ") .. ("
+                << domainUpper_.transpose() << ")";
+            throw std::runtime_error(msg.str());
+        }
+    }
+    if (!removed.empty())
+    {
+        system_.removeParticles(removed);
+    }
+}
+
+MassLedger Simulation::ledger() const
+{
+    MassLedger l;
+    l.initialCount = initialCount_;
+    l.initialMass = initialMass_;
+    for (const Inserter& inserter : inserters_)
+    {
+        l.insertedCount += inserter.insertedCount();
+        l.insertedMass += inserter.insertedMass();
+    }
+    l.presentCount = long(system_.particles().nLocal);
+    l.presentMass = system_.particles().totalMass();
+    for (const Sink& sink : sinks_)
+    {
+        l.removedCount += sink.count;
+        l.removedMass += sink.mass;
+    }
+    return l;
+}
+
+void Simulation::writeState(const std::string& fileName)
+{
+    system_.checkpoint();
+    std::ofstream os(fileName);
+    if (!os)
+    {
+        throw InputError(fileName, "", "cannot open for writing");
+    }
+    const ParticleStore& p = system_.particles();
+    os << stateHeader << '\n'
+       << "time " << hex(system_.time()) << " steps " << system_.stepCount()
+       << " nextId " << nextId_ << '\n'
+       << "initial " << initialCount_ << ' ' << hex(initialMass_) << '\n'
+       << "particles " << p.nLocal << '\n';
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        os << p.id[i] << ' ' << p.material[i] << ' ' << p.sizeClass[i] << ' '
+           << hex(p.radius[i]);
+        writeVec(os, p.position[i]);
+        writeVec(os, p.velocity[i]);
+        writeVec(os, p.angularVelocity[i]);
+        writeVec(os, p.force[i]);
+        writeVec(os, p.torque[i]);
+        writeVec(os, p.rollingTorque[i]);
+        os << ' ' << hex(p.rollingLimit[i]);
+        os << ' ' << p.image[i].x() << ' ' << p.image[i].y() << ' '
+           << p.image[i].z();
+        const WallContactHistory& h = p.wallHistory[i];
+        for (int s = 0; s < WallContactHistory::nSlots; ++s)
+        {
+            os << ' ' << h.wall[s];
+            if (h.wall[s] >= 0)
+            {
+                writeVec(os, h.normal[s]);
+                writeVec(os, h.tangentialOverlap[s]);
+            }
+        }
+        os << '\n';
+    }
+    const std::vector<System::PairSpring> springs = system_.pairSprings();
+    os << "springs " << springs.size() << '\n';
+    for (const System::PairSpring& s : springs)
+    {
+        os << s.idA << ' ' << s.idB << ' ' << s.relativeImage.x() << ' '
+           << s.relativeImage.y() << ' ' << s.relativeImage.z();
+        writeVec(os, s.tangentialOverlap);
+        os << '\n';
+    }
+    os << "inserters " << inserters_.size() << '\n';
+    for (const Inserter& inserter : inserters_)
+    {
+        os << inserter.name() << ' ' << inserter.state() << '\n';
+    }
+    os << "sinks " << sinks_.size() << '\n';
+    for (const Sink& sink : sinks_)
+    {
+        os << sink.name << ' ' << sink.count << ' ' << hex(sink.mass) << '\n';
+    }
+    if (!os)
+    {
+        throw InputError(fileName, "", "write failed");
+    }
+}
+
+void Simulation::readState(const std::string& fileName)
+{
+    std::ifstream is(fileName);
+    if (!is)
+    {
+        throw InputError(fileName, "", "cannot open the DEM state file");
+    }
+    if (system_.particles().nLocal != 0)
+    {
+        throw InputError
+        (
+            fileName, "particles", "read into a system that has particles"
+        );
+    }
+    std::string header;
+    std::getline(is, header);
+    if (header != stateHeader)
+    {
+        throw InputError
+        (
+            fileName, "header", "not a burdenFoam DEM state (version 1)"
+        );
+    }
+    expectWord(is, "time", fileName);
+    const double time = readHex(is);
+    long steps = 0;
+    expectWord(is, "steps", fileName);
+    is >> steps;
+    expectWord(is, "nextId", fileName);
+    is >> nextId_;
+    expectWord(is, "initial", fileName);
+    is >> initialCount_;
+    initialMass_ = readHex(is);
+
+    expectWord(is, "particles", fileName);
+    std::size_t n = 0;
+    is >> n;
+    std::vector<Vec3> force(n), torque(n), rollingTorque(n);
+    std::vector<double> rollingLimit(n);
+    std::vector<ImageShift> image(n);
+    std::vector<WallContactHistory> history(n);
+    for (std::size_t i = 0; i < n && is; ++i)
+    {
+        Label id;
+        int material, sizeClass;
+        is >> id >> material >> sizeClass;
+        const double radius = readHex(is);
+        const Vec3 x = readVec(is);
+        const Vec3 v = readVec(is);
+        const Vec3 w = readVec(is);
+        force[i] = readVec(is);
+        torque[i] = readVec(is);
+        rollingTorque[i] = readVec(is);
+        rollingLimit[i] = readHex(is);
+        is >> image[i].x() >> image[i].y() >> image[i].z();
+        for (int s = 0; s < WallContactHistory::nSlots; ++s)
+        {
+            is >> history[i].wall[s];
+            if (history[i].wall[s] >= 0)
+            {
+                history[i].normal[s] = readVec(is);
+                history[i].tangentialOverlap[s] = readVec(is);
+            }
+        }
+        if (material < 0 || material >= system_.materials().size())
+        {
+            throw InputError
+            (
+                fileName, "particles",
+                "particle " + std::to_string(id) + " has material index "
+              + std::to_string(material) + " not in [0, "
+              + std::to_string(system_.materials().size()) + ")"
+            );
+        }
+        system_.addParticle(id, x, v, w, radius, material, sizeClass);
+    }
+    if (!is)
+    {
+        throw InputError(fileName, "particles", "truncated or malformed");
+    }
+    ParticleStore& p = system_.particles();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p.image[i] = image[i];
+        p.wallHistory[i] = history[i];
+    }
+
+    expectWord(is, "springs", fileName);
+    std::size_t nSprings = 0;
+    is >> nSprings;
+    std::vector<System::PairSpring> springs(nSprings);
+    for (System::PairSpring& s : springs)
+    {
+        is >> s.idA >> s.idB >> s.relativeImage.x() >> s.relativeImage.y()
+           >> s.relativeImage.z();
+        s.tangentialOverlap = readVec(is);
+    }
+    system_.setPairSprings(springs);
+    system_.setLoads(force, torque, rollingTorque, rollingLimit);
+    system_.setTime(time, steps);
+
+    expectWord(is, "inserters", fileName);
+    std::size_t nInserters = 0;
+    is >> nInserters;
+    if (nInserters != inserters_.size())
+    {
+        throw InputError
+        (
+            fileName, "inserters",
+            "the state has " + std::to_string(nInserters)
+          + " inserters, the case " + std::to_string(inserters_.size())
+        );
+    }
+    is.ignore(1);
+    for (Inserter& inserter : inserters_)
+    {
+        std::string line;
+        std::getline(is, line);
+        const std::string prefix = inserter.name() + ' ';
+        if (line.compare(0, prefix.size(), prefix) != 0)
+        {
+            throw InputError
+            (
+                fileName, "inserters", "expected inserter " + inserter.name()
+            );
+        }
+        inserter.setState(line.substr(prefix.size()));
+    }
+    expectWord(is, "sinks", fileName);
+    std::size_t nSinks = 0;
+    is >> nSinks;
+    if (nSinks != sinks_.size())
+    {
+        throw InputError(fileName, "sinks", "sink count differs from the case");
+    }
+    for (Sink& sink : sinks_)
+    {
+        std::string name;
+        is >> name >> sink.count;
+        sink.mass = readHex(is);
+        if (name != sink.name)
+        {
+            throw InputError(fileName, "sinks", "expected sink " + sink.name);
+        }
+    }
+    if (!is)
+    {
+        throw InputError(fileName, "", "truncated or malformed");
+    }
+}
+
+} // namespace dem

@@ -1,0 +1,105 @@
+// A DEM run: the System plus what feeds and drains it (inserters, sinks),
+// the mass ledger, and the restart state. The OpenFOAM-side drivers (the
+// DEM-only application and, later, the coupled solver) own one of these.
+//
+// Mass ledger: initial + inserted = present + removed by sinks, exactly,
+// in count and in mass. A particle whose centre leaves the domain box other
+// than through a sink is an error: the run stops naming it.
+#pragma once
+
+#include "Insertion.H"
+#include "System.H"
+
+#include <string>
+#include <vector>
+
+namespace dem
+{
+
+// Particles whose centre enters the box are removed and counted.
+struct Sink
+{
+    std::string name;
+    Vec3 lower;
+    Vec3 upper;
+    long count = 0;
+    double mass = 0;
+
+    bool contains(const Vec3& x) const
+    {
+        return (x.array() >= lower.array()).all()
+            && (x.array() <= upper.array()).all();
+    }
+};
+
+struct MassLedger
+{
+    long initialCount = 0;
+    double initialMass = 0;
+    long insertedCount = 0;
+    double insertedMass = 0;
+    long presentCount = 0;
+    double presentMass = 0;
+    long removedCount = 0;
+    double removedMass = 0;
+
+    // initial + inserted - present - removed (0 when nothing is lost).
+    long countImbalance() const
+    {
+        return initialCount + insertedCount - presentCount - removedCount;
+    }
+    double massImbalance() const
+    {
+        return initialMass + insertedMass - presentMass - removedMass;
+    }
+};
+
+class Simulation
+{
+public:
+    Simulation
+    (
+        System system,
+        std::vector<Inserter> inserters,
+        std::vector<Sink> sinks,
+        const Vec3& domainLower,
+        const Vec3& domainUpper
+    );
+
+    // One step: insert what is due, advance, drain the sinks, check that
+    // no particle left the domain.
+    void step();
+
+    System& system() { return system_; }
+    const System& system() const { return system_; }
+    const std::vector<Inserter>& inserters() const { return inserters_; }
+    const std::vector<Sink>& sinks() const { return sinks_; }
+
+    // Counts the particles present now as the initial ones (after a bed is
+    // read, before charging).
+    void setInitialFromPresent();
+
+    MassLedger ledger() const;
+
+    // Exact restart state (hexadecimal floating point): particles in their
+    // storage order with their last forces, contact springs, inserters,
+    // sinks and ledger. Writing makes this instant a restart point
+    // (System::checkpoint), so a run continued after writing and a run
+    // restarted from the file take bit-identical paths.
+    void writeState(const std::string& fileName);
+    void readState(const std::string& fileName);
+
+private:
+    System system_;
+    std::vector<Inserter> inserters_;
+    std::vector<Sink> sinks_;
+    Vec3 domainLower_;
+    Vec3 domainUpper_;
+    Label nextId_ = 0;
+    long initialCount_ = 0;
+    double initialMass_ = 0;
+
+    void drainAndCheck();
+};
+
+} // namespace dem

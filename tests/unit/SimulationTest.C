@@ -1,0 +1,245 @@
+// Insertion, sinks and the mass ledger, restart, and a poured heap (SPEC
+// §6; issue: insertion reaches its target mass flow within 1% over 2 s, the
+// ledger is exact, restart is bitwise, a poured heap comes to rest and
+// stays at rest).
+#include "Simulation.H"
+#include "TestScenes.H"
+
+#include <gtest/gtest.h>
+#include <cstdio>
+
+using namespace dem;
+
+namespace
+{
+
+// Open box 0.2 x 0.2 m: floor and four side walls.
+WallSet openBox(int material, double half)
+{
+    WallSet walls;
+    walls.addPlane({Vec3::Zero(), Vec3::UnitZ()}, material, "floor");
+    walls.addPlane({Vec3(-half, 0, 0), Vec3::UnitX()}, material, "xMin");
+    walls.addPlane({Vec3(half, 0, 0), -Vec3::UnitX()}, material, "xMax");
+    walls.addPlane({Vec3(0, -half, 0), Vec3::UnitY()}, material, "yMin");
+    walls.addPlane({Vec3(0, half, 0), -Vec3::UnitY()}, material, "yMax");
+    return walls;
+}
+
+std::vector<SizeClass> driMix()
+{
+    return
+    {
+        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
+        {"d11", 0.011, 1.0/3, 0}
+    };
+}
+
+// Charging into the box at `rate` through a box region near the top, with
+// a sink in one corner of the floor.
+Simulation charging(double rate, double half, double dtFraction)
+{
+    const Material p = test::dri(), w = test::steel();
+    System system
+    (
+        test::particleAndWall(p, w), openBox(1, half), PeriodicBoundary(),
+        Vec3(0, 0, -9.81), dtFraction*test::rayleighTime(p, 0.0025), 0.001
+    );
+    InsertionRegion region;
+    region.lower = Vec3(-0.05, -0.05, 0.25);
+    region.upper = Vec3(0.05, 0.05, 0.30);
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "feed", region, driMix(), rate, 0.0, 1e9, Vec3(0, 0, -1.0), 42
+    );
+    std::vector<Sink> sinks;
+    sinks.push_back
+    (
+        {"corner", Vec3(-half, -half, -1), Vec3(-half + 0.03, -half + 0.03, 0.012)}
+    );
+    return Simulation
+    (
+        std::move(system), std::move(inserters), std::move(sinks),
+        Vec3(-half, -half, -0.01), Vec3(half, half, 1.0)
+    );
+}
+
+} // namespace
+
+TEST(Insertion, massFlowWithinOnePercentAndLedgerExact)
+{
+    const double rate = 0.14;
+    Simulation sim = charging(rate, 0.1, 0.2);
+    const double dt = sim.system().timeStep();
+    const long nSteps = long(2.0/dt);
+    double worstHalfParticleError = 0;
+    for (long n = 1; n <= nSteps; ++n)
+    {
+        sim.step();
+        if (n % 5000 == 0)
+        {
+            // After every step the inserted mass is within half of the
+            // largest particle of the target.
+            const double target = sim.inserters()[0].targetMass(sim.system().time());
+            worstHalfParticleError = std::max
+            (
+                worstHalfParticleError,
+                std::abs(sim.inserters()[0].insertedMass() - target)
+            );
+            const MassLedger l = sim.ledger();
+            ASSERT_EQ(l.countImbalance(), 0);
+            ASSERT_NEAR(l.massImbalance(), 0, 1e-12);
+        }
+    }
+    const double largest = 3500*M_PI/6*std::pow(0.011, 3);
+    EXPECT_LE(worstHalfParticleError, 0.5*largest + 1e-12);
+
+    const double target = rate*sim.system().time();
+    const Inserter& feed = sim.inserters()[0];
+    EXPECT_NEAR(feed.insertedMass(), target, 0.01*target);
+    for (const double m : feed.insertedMassPerClass())
+    {
+        EXPECT_NEAR(m, target/3, largest);
+    }
+    EXPECT_EQ(feed.nDeferred(), 0);
+
+    const MassLedger l = sim.ledger();
+    EXPECT_GT(l.removedCount, 0) << "the corner sink drained particles";
+    EXPECT_EQ(l.countImbalance(), 0);
+    EXPECT_NEAR(l.massImbalance(), 0, 1e-12);
+}
+
+TEST(Insertion, noInsertedParticleOverlaps)
+{
+    Simulation sim = charging(2.0, 0.1, 0.2);
+    for (int n = 0; n < 2000; ++n)
+    {
+        sim.step();
+    }
+    const ParticleStore& p = sim.system().particles();
+    ASSERT_GT(p.nLocal, 100u);
+    double deepest = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        for (std::size_t j = i + 1; j < p.nLocal; ++j)
+        {
+            const double overlap =
+                p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+            deepest = std::max(deepest, overlap/std::min(p.radius[i], p.radius[j]));
+        }
+    }
+    // Falling stream at 1 m/s: impacts overlap a few per cent at most.
+    EXPECT_LT(deepest, 0.05);
+}
+
+TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
+{
+    const long n = 3000;
+    const std::string file = ::testing::TempDir() + "/burdenDemState";
+
+    Simulation continuous = charging(0.5, 0.1, 0.2);
+    for (long s = 0; s < n; ++s)
+    {
+        continuous.step();
+    }
+    continuous.writeState(file);
+    for (long s = 0; s < n; ++s)
+    {
+        continuous.step();
+    }
+
+    Simulation restarted = charging(0.5, 0.1, 0.2);
+    restarted.readState(file);
+    for (long s = 0; s < n; ++s)
+    {
+        restarted.step();
+    }
+    std::remove(file.c_str());
+
+    const ParticleStore& a = continuous.system().particles();
+    const ParticleStore& b = restarted.system().particles();
+    ASSERT_GT(a.nLocal, 50u);
+    ASSERT_EQ(a.nLocal, b.nLocal);
+    EXPECT_EQ(continuous.system().stepCount(), restarted.system().stepCount());
+    EXPECT_EQ(continuous.system().time(), restarted.system().time());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.nLocal; ++i)
+    {
+        differing += a.id[i] != b.id[i] || a.position[i] != b.position[i]
+            || a.velocity[i] != b.velocity[i]
+            || a.angularVelocity[i] != b.angularVelocity[i];
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(continuous.ledger().removedCount, restarted.ledger().removedCount);
+}
+
+TEST(Heap, pouredHeapComesToRestAndStaysAtRest)
+{
+    // 400 particles (mu_s 0.5, mu_r 0.05 between them) poured from a
+    // narrow region onto a rough floor (mu_s 0.9, mu_r 0.3: the usual base
+    // of a repose test, so the first layer does not roll away).
+    Material p = test::dri(), w = test::steel();
+    w.slidingFriction = 0.9;
+    w.rollingFriction = 0.3;
+    System system
+    (
+        test::particleAndWall(p, w), test::floorOnly(1), PeriodicBoundary(),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.001
+    );
+    InsertionRegion region;
+    region.lower = Vec3(-0.012, -0.012, 0.01);
+    region.upper = Vec3(0.012, 0.012, 0.06);
+    std::vector<Inserter> inserters;
+    const double mix = 400*3500*M_PI/6*(0.005*0.005*0.005 + 0.008*0.008*0.008)/2;
+    inserters.emplace_back
+    (
+        "pour", region,
+        std::vector<SizeClass>{{"d5", 0.005, 0.5, 0}, {"d8", 0.008, 0.5, 0}},
+        mix/1.2, 0.0, 1.2, Vec3::Zero(), 7
+    );
+    Simulation sim
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
+    );
+    const double dt = sim.system().timeStep();
+    while (sim.system().time() < 2.5)
+    {
+        sim.step();
+    }
+    const ParticleStore& ps = sim.system().particles();
+    ASSERT_GT(ps.nLocal, 350u);
+    auto maxSpeed = [&]()
+    {
+        double v = 0;
+        for (std::size_t i = 0; i < ps.nLocal; ++i)
+        {
+            v = std::max(v, ps.velocity[i].norm());
+        }
+        return v;
+    };
+    EXPECT_LT(maxSpeed(), 1e-3);
+
+    const std::vector<Vec3> atRest(ps.position.begin(), ps.position.begin() + ps.nLocal);
+    const long more = long(0.3/dt);
+    for (long s = 0; s < more; ++s)
+    {
+        sim.step();
+    }
+    double drift = 0, height = 0, spread = 0;
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        drift = std::max(drift, (ps.position[i] - atRest[i]).norm());
+        height = std::max(height, ps.position[i].z() + ps.radius[i]);
+        spread = std::max(spread, std::hypot(ps.position[i].x(), ps.position[i].y()));
+    }
+    EXPECT_LT(maxSpeed(), 1e-3);
+    EXPECT_LT(drift, 1e-5) << "particles crept while at rest";
+    // A heap, not a monolayer: its slope height/radius is that of a
+    // granular heap of this friction (repose about 20-35 degrees).
+    const double slope = std::atan2(height, spread)*180/M_PI;
+    std::cout << "heap height " << height << " m, radius " << spread
+              << " m, mean slope " << slope << " deg\n";
+    EXPECT_GT(slope, 12);
+    EXPECT_LT(slope, 45);
+}
