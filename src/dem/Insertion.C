@@ -146,6 +146,12 @@ bool Inserter::fits
             }
         }
     }
+    // Inside the periodic domain only (a box region may cover more than a
+    // sector).
+    if (periodic.distanceToDomain(x) > 0)
+    {
+        return false;
+    }
     for (const int j : nearby)
     {
         const double reach = r + p.radius[j];

@@ -6,7 +6,8 @@
 // the class furthest below f_c * M(t), and particles are added while the
 // total stays within half a particle of M(t) = rate * (t - start). Each is
 // placed at a random point of the region (wholly inside it), rejected if it
-// would overlap a particle, a periodic image or a wall, and retried; a
+// lies outside the periodic domain or would overlap a particle, a periodic
+// image or a wall, and retried; a
 // particle that finds no room is tried again next step, so the rate is kept
 // on average and nothing is ever inserted overlapping.
 #pragma once

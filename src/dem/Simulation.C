@@ -112,7 +112,7 @@ void Simulation::drainAndCheck()
         bool drained = false;
         for (Sink& sink : sinks_)
         {
-            if (sink.contains(x))
+            if (system_.time() >= sink.startTime && sink.contains(x))
             {
                 ++sink.count;
                 sink.mass += p.mass[i];
@@ -227,6 +227,16 @@ void Simulation::writeState(const std::string& fileName)
 
 void Simulation::readState(const std::string& fileName)
 {
+    read(fileName, false);
+}
+
+void Simulation::readParticles(const std::string& fileName)
+{
+    read(fileName, true);
+}
+
+void Simulation::read(const std::string& fileName, bool particlesOnly)
+{
     std::ifstream is(fileName);
     if (!is)
     {
@@ -254,10 +264,18 @@ void Simulation::readState(const std::string& fileName)
     expectWord(is, "steps", fileName);
     is >> steps;
     expectWord(is, "nextId", fileName);
-    is >> nextId_;
+    Label nextId = 0;
+    is >> nextId;
+    nextId_ = std::max(nextId_, nextId);
     expectWord(is, "initial", fileName);
-    is >> initialCount_;
-    initialMass_ = readHex(is);
+    long initialCount = 0;
+    is >> initialCount;
+    const double initialMass = readHex(is);
+    if (!particlesOnly)
+    {
+        initialCount_ = initialCount;
+        initialMass_ = initialMass;
+    }
 
     expectWord(is, "particles", fileName);
     std::size_t n = 0;
@@ -325,6 +343,10 @@ void Simulation::readState(const std::string& fileName)
     system_.setPairSprings(springs);
     system_.setLoads(force, torque, rollingTorque, rollingLimit);
     system_.setTime(time, steps);
+    if (particlesOnly)
+    {
+        return;
+    }
 
     expectWord(is, "inserters", fileName);
     std::size_t nInserters = 0;

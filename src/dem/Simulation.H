@@ -16,12 +16,15 @@
 namespace dem
 {
 
-// Particles whose centre enters the box are removed and counted.
+// Particles whose centre is in the box while the sink is active (from
+// startTime on: a sink above a poured bed trims it to its thickness) are
+// removed and counted.
 struct Sink
 {
     std::string name;
     Vec3 lower;
     Vec3 upper;
+    double startTime = 0;
     long count = 0;
     double mass = 0;
 
@@ -89,6 +92,13 @@ public:
     void writeState(const std::string& fileName);
     void readState(const std::string& fileName);
 
+    // Reads only the particles and their contacts of a state file (a bed
+    // made by another run), as this run's initial particles.
+    void readParticles(const std::string& fileName);
+
+    // Sets the clock (after readParticles: the bed's time is not ours).
+    void resetClock(double time) { system_.setTime(time, 0); }
+
 private:
     System system_;
     std::vector<Inserter> inserters_;
@@ -100,6 +110,7 @@ private:
     double initialMass_ = 0;
 
     void drainAndCheck();
+    void read(const std::string& fileName, bool particlesOnly);
 };
 
 } // namespace dem

@@ -36,6 +36,20 @@ int WallSet::addCone(const ConeWall& w, int material, const std::string& name)
     return size() - 1;
 }
 
+int WallSet::addMesh
+(
+    TriangleMeshWall mesh,
+    double maxParticleRadius,
+    int material,
+    const std::string& name
+)
+{
+    mesh.prepare(maxParticleRadius);
+    meshes_.push_back(std::move(mesh));
+    entries_.push_back({Kind::mesh, int(meshes_.size()) - 1, material, name});
+    return size() - 1;
+}
+
 void WallSet::setCylinderRadius(int wall, double radius)
 {
     cylinders_[entries_[wall].index].radius = radius;
@@ -49,6 +63,15 @@ double WallSet::gap(int wall, const Vec3& centre, double radius) const
         case Kind::plane: return planes_[e.index].gap(centre, radius);
         case Kind::cylinder: return cylinders_[e.index].gap(centre, radius);
         case Kind::cone: return cones_[e.index].gap(centre, radius);
+        case Kind::mesh:
+        {
+            // Distance to the bounding box: a lower bound of the gap.
+            const TriangleMeshWall& m = meshes_[e.index];
+            const Vec3 outside =
+                (m.boundingBoxMin() - centre).cwiseMax(centre - m.boundingBoxMax())
+               .cwiseMax(0.0);
+            return outside.norm() - radius;
+        }
     }
     return 0;
 }
@@ -72,6 +95,9 @@ void WallSet::findTouches
             break;
         case Kind::cone:
             cones_[e.index].findTouches(centre, radius, out);
+            break;
+        case Kind::mesh:
+            meshes_[e.index].findTouches(centre, radius, out);
             break;
     }
 }

@@ -1,9 +1,9 @@
 // Every wall of a scene, by kind, each with its material. Walls are numbered
-// globally (planes, then cylinders, cones, meshes) for contact histories and
-// the per-wall load.
+// in the order they are added, for contact histories and the per-wall load.
 #pragma once
 
 #include "AnalyticWalls.H"
+#include "TriangleMeshWall.H"
 
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ namespace dem
 class WallSet
 {
 public:
-    enum class Kind { plane, cylinder, cone };
+    enum class Kind { plane, cylinder, cone, mesh };
 
     int addPlane(const PlaneWall& w, int material, const std::string& name);
     int addCylinder
@@ -22,6 +22,20 @@ public:
         const CylinderWall& w, int material, const std::string& name
     );
     int addCone(const ConeWall& w, int material, const std::string& name);
+    // A triangle-mesh wall (e.g. from STL) for particles of radius up to
+    // maxParticleRadius.
+    int addMesh
+    (
+        TriangleMeshWall mesh,
+        double maxParticleRadius,
+        int material,
+        const std::string& name
+    );
+    const TriangleMeshWall& mesh(int wall) const
+    {
+        return meshes_[entries_[wall].index];
+    }
+    Kind kind(int wall) const { return entries_[wall].kind; }
 
     // Material of a wall; `likeParticle` (-1) makes the wall meet each
     // particle with the particle's own material, as another particle would.
@@ -59,6 +73,7 @@ private:
     std::vector<PlaneWall> planes_;
     std::vector<CylinderWall> cylinders_;
     std::vector<ConeWall> cones_;
+    std::vector<TriangleMeshWall> meshes_;
 };
 
 } // namespace dem

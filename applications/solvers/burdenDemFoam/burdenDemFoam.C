@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+  burdenFoam: burdenDemFoam
+
+Description
+    DEM-only run of a case folder (the charging stage, bed generation, DEM
+    verification cases): no gas solve and no voidage mapping.
+
+    constant/demProperties describes the particles, walls, periodicity,
+    insertion and sinks (see src/demFoam/demCase.H); system/controlDict
+    gives startTime/endTime, writeInterval and deltaT, the interval at
+    which the DEM reports (the DEM step divides it exactly). Each written
+    time holds demState (exact restart) and particles.vtp; particles.pvd at
+    the case root opens the series in ParaView. startFrom latestTime
+    continues a stopped run from its last written time.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+
+#include "demCase.H"
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "DEM-only run of a burdenFoam case (constant/demProperties)"
+    );
+    argList::noParallel();
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    demCase dem(runTime);
+    Info<< "DEM: time step " << dem.timeStep() << " s, "
+        << label(std::round(runTime.deltaTValue()/dem.timeStep()))
+        << " steps per report interval " << runTime.deltaTValue() << " s"
+        << nl << endl;
+    if (runTime.timeIndex() == 0 && runTime.value() == runTime.startTime().value())
+    {
+        dem.report(Info);
+    }
+
+    // Progress at least every reportSeconds of wall time.
+    const scalar reportSeconds = 10;
+    scalar lastReport = runTime.elapsedClockTime();
+    while (runTime.run())
+    {
+        ++runTime;
+        dem.evolveTo(runTime.value());
+        if (runTime.writeTime())
+        {
+            dem.write();
+            runTime.write();
+            dem.report(Info);
+            lastReport = runTime.elapsedClockTime();
+        }
+        else if (runTime.elapsedClockTime() - lastReport >= reportSeconds)
+        {
+            dem.report(Info);
+            lastReport = runTime.elapsedClockTime();
+        }
+    }
+
+    Info<< "End" << nl << endl;
+    return 0;
+}

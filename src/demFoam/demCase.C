@@ -1,0 +1,645 @@
+#include "demCase.H"
+
+#include "InputError.H"
+#include "TimeStep.H"
+#include "VtkWriter.H"
+
+#include "OSspecific.H"
+
+#include <cmath>
+#include <sstream>
+
+namespace Foam
+{
+
+namespace
+{
+
+dem::Vec3 toVec3(const vector& v)
+{
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+
+// A scalar entry within [low, high] (open ends where the flags say so).
+scalar getInRange
+(
+    const dictionary& dict,
+    const word& key,
+    scalar low,
+    scalar high,
+    const char* range
+)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (!(value >= low && value <= high))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << value << " is outside "
+            << range << exit(FatalIOError);
+    }
+    return value;
+}
+
+scalar positive(const dictionary& dict, const word& key)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << value << " must be > 0"
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+// Runs f; a dem::InputError from it becomes a FatalIOError on dict.
+template<class F>
+auto checked(const dictionary& dict, F f) -> decltype(f())
+{
+    try
+    {
+        return f();
+    }
+    catch (const dem::InputError& e)
+    {
+        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+        throw;
+    }
+}
+
+dem::Material readMaterial(const word& name, const dictionary& d)
+{
+    dem::Material m;
+    m.name = name;
+    m.wall = d.lookupOrDefault<bool>("wall", false);
+    m.density = d.get<scalar>("density");
+    m.poissonRatio = d.get<scalar>("poissonRatio");
+    if (d.found("shearModulus"))
+    {
+        m.shearModulus = d.get<scalar>("shearModulus");
+    }
+    else
+    {
+        m.shearModulus =
+            d.get<scalar>("youngsModulus")/(2*(1 + m.poissonRatio));
+    }
+    m.restitution = d.get<scalar>("restitution");
+    m.slidingFriction = d.get<scalar>("slidingFriction");
+    m.rollingFriction = d.get<scalar>("rollingFriction");
+    // Validation names the entry of this file (range errors).
+    checked(d, [&]() { m.validate(d.name()); return 0; });
+    return m;
+}
+
+dem::InsertionRegion readRegion(const dictionary& d)
+{
+    dem::InsertionRegion r;
+    const word type = d.get<word>("type");
+    if (type == "box")
+    {
+        r.shape = dem::InsertionRegion::Shape::box;
+        r.lower = toVec3(d.get<vector>("lower"));
+        r.upper = toVec3(d.get<vector>("upper"));
+        if ((r.upper - r.lower).minCoeff() <= 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'upper' must exceed 'lower' in every component"
+                << exit(FatalIOError);
+        }
+    }
+    else if (type == "cylinder")
+    {
+        r.shape = dem::InsertionRegion::Shape::cylinder;
+        r.base = toVec3(d.get<vector>("base"));
+        r.axis = toVec3(d.get<vector>("axis")).normalized();
+        r.radius = positive(d, "radius");
+        r.length = positive(d, "length");
+    }
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'type' = " << type << " is not one of (box cylinder)"
+            << exit(FatalIOError);
+    }
+    return r;
+}
+
+} // namespace
+
+
+demCase::demCase(const Time& runTime)
+:
+    runTime_(runTime),
+    properties_
+    (
+        IOobject
+        (
+            "demProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    writeVtk_(true),
+    rayleighTime_(0),
+    contactTime_(0),
+    impactSpeed_(0),
+    wallClockStart_(std::chrono::steady_clock::now()),
+    simTimeStart_(runTime.value()),
+    stepsStart_(0)
+{
+    read();
+    restart();
+    stepsStart_ = simulation_->system().stepCount();
+}
+
+
+void demCase::read()
+{
+    const dictionary& dict = properties_;
+
+    // Materials
+    std::vector<dem::Material> materials;
+    const dictionary& materialsDict = dict.subDict("materials");
+    for (const entry& e : materialsDict)
+    {
+        if (e.isDict())
+        {
+            materials.push_back(readMaterial(e.keyword(), e.dict()));
+        }
+    }
+    std::vector<dem::InteractionOverride> overrides;
+    if (dict.found("interactions"))
+    {
+        for (const entry& e : dict.subDict("interactions"))
+        {
+            const dictionary& d = e.dict();
+            const wordList pair = d.get<wordList>("materials");
+            if (pair.size() != 2)
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry 'materials' must name two materials"
+                    << exit(FatalIOError);
+            }
+            dem::InteractionOverride o;
+            o.materialA = pair[0];
+            o.materialB = pair[1];
+            o.restitution = d.lookupOrDefault<scalar>("restitution", -1);
+            o.slidingFriction =
+                d.lookupOrDefault<scalar>("slidingFriction", -1);
+            o.rollingFriction =
+                d.lookupOrDefault<scalar>("rollingFriction", -1);
+            overrides.push_back(o);
+        }
+    }
+    dem::MaterialTable table = checked
+    (
+        materialsDict,
+        [&]()
+        {
+            return dem::MaterialTable(materials, overrides, dict.name());
+        }
+    );
+    auto materialIndex = [&](const dictionary& d)
+    {
+        const word name = d.get<word>("material");
+        const int index = table.index(name);
+        if (index < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'material' = " << name
+                << " is not defined in 'materials'" << exit(FatalIOError);
+        }
+        return index;
+    };
+
+    // Size classes
+    double massFractionSum = 0;
+    double maxRadius = 0;
+    for (const entry& e : dict.subDict("sizeClasses"))
+    {
+        const dictionary& d = e.dict();
+        dem::SizeClass c;
+        c.name = e.keyword();
+        c.diameter = positive(d, "diameter");
+        c.massFraction = getInRange(d, "massFraction", 0, 1, "[0, 1]");
+        c.material = materialIndex(d);
+        if (table.material(c.material).wall)
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'material' names the wall material "
+                << table.material(c.material).name << exit(FatalIOError);
+        }
+        massFractionSum += c.massFraction;
+        maxRadius = std::max(maxRadius, 0.5*c.diameter);
+        sizeClasses_.push_back(c);
+    }
+    if (sizeClasses_.empty() || std::abs(massFractionSum - 1) > 1e-6)
+    {
+        FatalIOErrorInFunction(dict.subDict("sizeClasses"))
+            << "the mass fractions add up to " << massFractionSum
+            << ", not 1" << exit(FatalIOError);
+    }
+
+    // Walls
+    dem::WallSet walls;
+    if (dict.found("walls"))
+    {
+        for (const entry& e : dict.subDict("walls"))
+        {
+            const dictionary& d = e.dict();
+            const word type = d.get<word>("type");
+            const int material = materialIndex(d);
+            if (type == "plane")
+            {
+                walls.addPlane
+                (
+                    {
+                        toVec3(d.get<vector>("point")),
+                        toVec3(d.get<vector>("normal")).normalized()
+                    },
+                    material, e.keyword()
+                );
+            }
+            else if (type == "cylinder" || type == "cone")
+            {
+                const vector2D extent = d.get<vector2D>("extent");
+                if (extent.y() <= extent.x())
+                {
+                    FatalIOErrorInFunction(d)
+                        << "entry 'extent' (sMin sMax) needs sMax > sMin"
+                        << exit(FatalIOError);
+                }
+                const dem::Vec3 axis =
+                    toVec3(d.get<vector>("axis")).normalized();
+                const bool inside = d.get<bool>("inside");
+                if (type == "cylinder")
+                {
+                    walls.addCylinder
+                    (
+                        {
+                            toVec3(d.get<vector>("origin")), axis,
+                            positive(d, "radius"), extent.x(), extent.y(),
+                            inside
+                        },
+                        material, e.keyword()
+                    );
+                }
+                else
+                {
+                    const scalar halfAngle =
+                        getInRange(d, "halfAngle", 0.1, 89.9, "[0.1, 89.9] deg");
+                    walls.addCone
+                    (
+                        {
+                            toVec3(d.get<vector>("apex")), axis,
+                            halfAngle*M_PI/180, extent.x(), extent.y(),
+                            inside
+                        },
+                        material, e.keyword()
+                    );
+                }
+            }
+            else if (type == "stl")
+            {
+                fileName file = d.get<fileName>("file");
+                file.expand();
+                if (!file.isAbsolute())
+                {
+                    file = runTime_.path()/file;
+                }
+                dem::TriangleMeshWall mesh = checked
+                (
+                    d,
+                    [&]() { return dem::TriangleMeshWall::readStl(file); }
+                );
+                walls.addMesh(std::move(mesh), maxRadius, material, e.keyword());
+            }
+            else
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry 'type' = " << type
+                    << " is not one of (plane cylinder cone stl)"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Periodicity
+    dem::PeriodicBoundary periodic;
+    if (dict.found("periodic"))
+    {
+        const dictionary& d = dict.subDict("periodic");
+        const word type = d.get<word>("type");
+        if (type == "rotational")
+        {
+            // A scalar entry, so that #eval{ 360/$sectorAngle } works.
+            const scalar sectorsValue = d.get<scalar>("sectors");
+            const label sectors = label(std::round(sectorsValue));
+            if (sectors < 2 || std::abs(sectorsValue - sectors) > 1e-9)
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry 'sectors' = " << sectorsValue
+                    << " must be a whole number >= 2 (sector angle"
+                    << " 360/sectors <= 180 deg)"
+                    << exit(FatalIOError);
+            }
+            periodic = dem::PeriodicBoundary::rotational
+            (
+                toVec3(d.get<vector>("origin")),
+                toVec3(d.get<vector>("axis")),
+                toVec3(d.get<vector>("zeroDirection")),
+                int(sectors)
+            );
+        }
+        else if (type == "translational")
+        {
+            const List<bool> flags = d.get<List<bool>>("periodic");
+            if (flags.size() != 3)
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry 'periodic' needs three flags (x y z)"
+                    << exit(FatalIOError);
+            }
+            periodic = dem::PeriodicBoundary::translational
+            (
+                toVec3(d.get<vector>("lower")), toVec3(d.get<vector>("upper")),
+                {{flags[0], flags[1], flags[2]}}
+            );
+        }
+        else if (type != "none")
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'type' = " << type
+                << " is not one of (none rotational translational)"
+                << exit(FatalIOError);
+        }
+    }
+
+    // Time step: 20% of the Rayleigh time of the smallest particle by
+    // default; refused above the limits of TimeStep.H.
+    double smallest = sizeClasses_[0].diameter;
+    int smallestClass = 0;
+    for (std::size_t c = 0; c < sizeClasses_.size(); ++c)
+    {
+        if (sizeClasses_[c].diameter < smallest)
+        {
+            smallest = sizeClasses_[c].diameter;
+            smallestClass = int(c);
+        }
+    }
+    const dem::Material& smallMaterial =
+        table.material(sizeClasses_[smallestClass].material);
+    rayleighTime_ = dem::rayleighTime(smallMaterial, 0.5*smallest);
+    impactSpeed_ = positive(dict, "maxImpactSpeed");
+    {
+        // Shortest contact: the smallest particle against the stiffest
+        // partner (any material, walls included).
+        const double r = 0.5*smallest;
+        const double m = smallMaterial.density*M_PI/6*std::pow(smallest, 3);
+        contactTime_ = GREAT;
+        for (int b = 0; b < table.size(); ++b)
+        {
+            const double eStar =
+                table.pair(sizeClasses_[smallestClass].material, b)
+               .effectiveYoungs;
+            const bool wall = table.material(b).wall;
+            contactTime_ = std::min
+            (
+                contactTime_,
+                dem::hertzContactTime
+                (
+                    wall ? m : 0.5*m, wall ? r : 0.5*r, eStar, impactSpeed_
+                )
+            );
+        }
+    }
+    const double dtLimit = std::min
+    (
+        dem::maxRayleighFraction*rayleighTime_,
+        contactTime_/dem::minStepsPerContact
+    );
+    double dt = std::min
+    (
+        dem::defaultRayleighFraction*rayleighTime_,
+        contactTime_/dem::minStepsPerContact
+    );
+    if (dict.found("timeStep"))
+    {
+        // "auto" or a number of seconds
+        ITstream& is = dict.lookup("timeStep");
+        const token first(is);
+        if (!(first.isWord() && first.wordToken() == "auto"))
+        {
+            dt = positive(dict, "timeStep");
+        }
+    }
+    if (dt > dtLimit)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'timeStep' = " << dt << " s is unstable: the limit is "
+            << dtLimit << " s (" << 100*dem::maxRayleighFraction
+            << "% of the Rayleigh time " << rayleighTime_ << " s of the "
+            << smallest << " m particles, and a fifth of the Hertz contact "
+            << "time " << contactTime_ << " s at maxImpactSpeed "
+            << impactSpeed_ << " m/s)" << exit(FatalIOError);
+    }
+    // A whole number of DEM steps per caller step.
+    const double outer = runTime_.deltaTValue();
+    const double nSub = std::ceil(outer/dt - 1e-9);
+    dt = outer/nSub;
+
+    const double skin = dict.lookupOrDefault<scalar>("skin", 0.5*0.5*smallest);
+
+    dem::System system
+    (
+        std::move(table), std::move(walls), std::move(periodic),
+        toVec3(dict.get<vector>("gravity")), dt, skin
+    );
+
+    // Insertion
+    std::vector<dem::Inserter> inserters;
+    if (dict.found("insertion"))
+    {
+        for (const entry& e : dict.subDict("insertion"))
+        {
+            const dictionary& d = e.dict();
+            inserters.emplace_back
+            (
+                e.keyword(), readRegion(d.subDict("region")), sizeClasses_,
+                positive(d, "massFlowRate"),
+                d.lookupOrDefault<scalar>("startTime", 0),
+                d.lookupOrDefault<scalar>("endTime", GREAT),
+                toVec3(d.get<vector>("velocity")),
+                std::uint64_t(d.lookupOrDefault<label>("seed", 1))
+            );
+        }
+    }
+
+    // Sinks and domain
+    std::vector<dem::Sink> sinks;
+    if (dict.found("sinks"))
+    {
+        for (const entry& e : dict.subDict("sinks"))
+        {
+            const dictionary& d = e.dict();
+            dem::Sink s;
+            s.name = e.keyword();
+            s.lower = toVec3(d.get<vector>("lower"));
+            s.upper = toVec3(d.get<vector>("upper"));
+            s.startTime = d.lookupOrDefault<scalar>("startTime", 0);
+            sinks.push_back(s);
+        }
+    }
+    const dictionary& domain = dict.subDict("domain");
+    simulation_.reset
+    (
+        new dem::Simulation
+        (
+            std::move(system), std::move(inserters), std::move(sinks),
+            toVec3(domain.get<vector>("lower")),
+            toVec3(domain.get<vector>("upper"))
+        )
+    );
+    writeVtk_ = dict.lookupOrDefault<bool>("writeVtk", true);
+}
+
+
+void demCase::restart()
+{
+    const fileName state = runTime_.timePath()/"demState";
+    if (isFile(state))
+    {
+        checked
+        (
+            properties_,
+            [&]() { simulation_->readState(state); return 0; }
+        );
+        Info<< "DEM: restarted from " << state << " ("
+            << simulation_->system().particles().nLocal << " particles)"
+            << endl;
+        return;
+    }
+    const dictionary& dict = properties_;
+    if (dict.found("initialState"))
+    {
+        fileName initial = dict.get<fileName>("initialState");
+        initial.expand();
+        if (!initial.isAbsolute())
+        {
+            initial = runTime_.path()/initial;
+        }
+        if (!isFile(initial))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'initialState': no file " << initial
+                << exit(FatalIOError);
+        }
+        // The particles of another run (a bed), its time and ledger reset.
+        checked
+        (
+            dict,
+            [&]() { simulation_->readParticles(initial); return 0; }
+        );
+        simulation_->resetClock(runTime_.value());
+        Info<< "DEM: initial particles from " << initial << " ("
+            << simulation_->system().particles().nLocal << " particles)"
+            << endl;
+    }
+    simulation_->setInitialFromPresent();
+}
+
+
+double demCase::timeStep() const
+{
+    return simulation_->system().timeStep();
+}
+
+
+void demCase::evolveTo(double t)
+{
+    dem::Simulation& sim = *simulation_;
+    const double dt = sim.system().timeStep();
+    try
+    {
+        while (sim.system().time() < t - 0.5*dt)
+        {
+            sim.step();
+        }
+    }
+    catch (const std::runtime_error& e)
+    {
+        FatalErrorInFunction
+            << e.what() << nl
+            << "    The last written time holds the last good state."
+            << exit(FatalError);
+    }
+}
+
+
+void demCase::write() const
+{
+    const fileName dir = runTime_.timePath();
+    mkDir(dir);
+    simulation_->writeState(dir/"demState");
+    if (writeVtk_)
+    {
+        dem::writeParticlesVtp(dir/"particles.vtp", simulation_->system().particles());
+        updatePvd();
+    }
+}
+
+
+void demCase::updatePvd() const
+{
+    std::vector<std::pair<double, std::string>> entries;
+    const instantList times = runTime_.times();
+    for (const instant& t : times)
+    {
+        if (isFile(runTime_.path()/t.name()/"particles.vtp"))
+        {
+            entries.push_back({t.value(), t.name() + "/particles.vtp"});
+        }
+    }
+    dem::writePvd(runTime_.path()/"particles.pvd", entries);
+}
+
+
+void demCase::report(Ostream& os) const
+{
+    const dem::System& system = simulation_->system();
+    const dem::MassLedger ledger = simulation_->ledger();
+    const double wall = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - wallClockStart_
+    ).count();
+    const long steps = system.stepCount() - stepsStart_;
+    const double stepsPerSecond = wall > 0 ? steps/wall : 0;
+    const double simulated = system.time() - simTimeStart_;
+    const double left = runTime_.endTime().value() - system.time();
+    const double eta = simulated > 0 ? wall*left/simulated : 0;
+    const double dt = system.timeStep();
+
+    std::ostringstream line;
+    line.precision(4);
+    line<< "DEM: t = " << system.time() << " s, particles "
+        << system.particles().nLocal << ", " << stepsPerSecond
+        << " steps/s, dt = " << 100*dt/rayleighTime_ << "% T_R = "
+        << 100*dt/contactTime_ << "% t_c(" << impactSpeed_ << " m/s), KE "
+        << system.particles().kineticEnergy() << " J, ledger "
+        << ledger.initialCount << " + " << ledger.insertedCount << " = "
+        << ledger.presentCount << " + " << ledger.removedCount
+        << (ledger.countImbalance() == 0 ? " ok" : " LOST")
+        << " (mass in " << ledger.insertedMass << " kg), left "
+        << eta << " s";
+    os  << line.str().c_str() << endl;
+    if (ledger.countImbalance() != 0)
+    {
+        FatalErrorInFunction
+            << "mass ledger out of balance by " << ledger.countImbalance()
+            << " particles" << exit(FatalError);
+    }
+}
+
+} // End namespace Foam
