@@ -64,7 +64,8 @@ Inserter::Inserter
     double startTime,
     double endTime,
     const Vec3& velocity,
-    std::uint64_t seed
+    std::uint64_t seed,
+    double interval
 )
 :
     name_(std::move(name)),
@@ -74,6 +75,8 @@ Inserter::Inserter
     startTime_(startTime),
     endTime_(endTime),
     velocity_(velocity),
+    interval_(interval),
+    lastInsertion_(-std::numeric_limits<double>::max()),
     random_(seed),
     classMass_(classes_.size(), 0)
 {
@@ -176,6 +179,10 @@ bool Inserter::fits
 
 int Inserter::insertDue(System& system, Label& nextId)
 {
+    if (system.time() < lastInsertion_ + interval_)
+    {
+        return 0;
+    }
     const double target = targetMass(system.time());
     double total = insertedMass();
     if (total + 0.5*particleMass(system, nextClass(target)) > target)
@@ -199,6 +206,7 @@ int Inserter::insertDue(System& system, Label& nextId)
         largestRadius = std::max(largestRadius, 0.5*sc.diameter);
     }
 
+    lastInsertion_ = system.time();
     const int maxAttempts = 200;
     int nInserted = 0;
     while (true)
@@ -249,8 +257,10 @@ int Inserter::insertDue(System& system, Label& nextId)
 std::string Inserter::state() const
 {
     std::ostringstream os;
-    os << insertedCount_ << ' ' << nDeferred_ << ' ' << classMass_.size();
     char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%a", lastInsertion_);
+    os << insertedCount_ << ' ' << nDeferred_ << ' ' << buffer << ' '
+       << classMass_.size();
     for (const double m : classMass_)
     {
         std::snprintf(buffer, sizeof(buffer), " %a", m);
@@ -264,7 +274,9 @@ void Inserter::setState(const std::string& text)
 {
     std::istringstream is(text);
     std::size_t nClasses = 0;
-    is >> insertedCount_ >> nDeferred_ >> nClasses;
+    std::string last;
+    is >> insertedCount_ >> nDeferred_ >> last >> nClasses;
+    lastInsertion_ = std::strtod(last.c_str(), nullptr);
     if (!is || nClasses != classMass_.size())
     {
         throw InputError

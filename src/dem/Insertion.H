@@ -10,6 +10,10 @@
 // image or a wall, and retried; a
 // particle that finds no room is tried again next step, so the rate is kept
 // on average and nothing is ever inserted overlapping.
+//
+// With an insertion interval the due mass is inserted in batches at most
+// that often: a fast pour (bed generation) then does not force a new
+// neighbour list every step.
 #pragma once
 
 #include "System.H"
@@ -61,7 +65,8 @@ public:
         double startTime,
         double endTime,
         const Vec3& velocity,
-        std::uint64_t seed
+        std::uint64_t seed,
+        double interval = 0
     );
 
     // Inserts what is due by system.time(); new ids from nextId on.
@@ -93,6 +98,8 @@ private:
     double startTime_;
     double endTime_;
     Vec3 velocity_;
+    double interval_;
+    double lastInsertion_;
     std::mt19937_64 random_;
     std::vector<double> classMass_;
     long insertedCount_ = 0;

@@ -472,7 +472,8 @@ void demCase::read()
                 d.lookupOrDefault<scalar>("startTime", 0),
                 d.lookupOrDefault<scalar>("endTime", GREAT),
                 toVec3(d.get<vector>("velocity")),
-                std::uint64_t(d.lookupOrDefault<label>("seed", 1))
+                std::uint64_t(d.lookupOrDefault<label>("seed", 1)),
+                d.lookupOrDefault<scalar>("interval", 0)
             );
         }
     }

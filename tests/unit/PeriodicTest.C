@@ -3,6 +3,7 @@
 // across the faces give the same collision as inside the sector, springs
 // included; the axis region loses nothing; with e = 1 and no friction a
 // dense periodic system conserves energy.
+#include "Simulation.H"
 #include "TestScenes.H"
 
 #include <gtest/gtest.h>
@@ -255,4 +256,119 @@ TEST(TranslationalPeriodic, elasticFrictionlessDenseSystemConservesEnergy)
         system.particles().kineticEnergy() + system.elasticEnergy();
     EXPECT_GT(system.nContacts(), 10u);
     EXPECT_NEAR(e1, e0, 1e-3*e0);
+}
+
+TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
+{
+    // A bed of the 5/8/11 mm mix poured into a sector of radius 0.1 m and
+    // settled. The mean normal overlap (hence Hertz force) of contacts that
+    // cross the cyclic faces equals that of contacts near the sector's
+    // middle, and the particles fill the bins next to the seams as densely
+    // as the middle, within the statistical scatter of a random packing
+    // (20%).
+    const Material p = test::dri(), w = test::steel();
+    WallSet walls = test::floorOnly(1);
+    walls.addCylinder
+    (
+        {Vec3::Zero(), Vec3::UnitZ(), 0.1, -0.01, 1.0, true}, 1, "wall"
+    );
+    System system
+    (
+        test::particleAndWall(p, w), std::move(walls), sector(),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
+    );
+    InsertionRegion region;
+    region.lower = Vec3(0, 0, 0.01);
+    region.upper = Vec3(0.1, 0.0707, 0.08);
+    std::vector<SizeClass> mix =
+    {
+        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
+        {"d11", 0.011, 1.0/3, 0}
+    };
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region, mix, 1.2/0.3, 0.0, 0.3, Vec3::Zero(), 5
+    );
+    Simulation sim
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
+    );
+    while (sim.system().time() < 1.0)
+    {
+        sim.step();
+    }
+    const System& s = sim.system();
+    const ParticleStore& ps = s.particles();
+    const PeriodicBoundary& periodic = s.periodic();
+    ASSERT_GT(ps.nLocal, 1000u);
+
+    // Contacts by brute force over particles and their images.
+    double seamOverlap = 0, middleOverlap = 0;
+    int nSeam = 0, nMiddle = 0;
+    const double sectorAngle = 2*M_PI/nSectors;
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        for (std::size_t j = 0; j < ps.nLocal; ++j)
+        {
+            const double reach = ps.radius[i] + ps.radius[j];
+            for (int k = -1; k < periodic.nTransforms(); ++k)
+            {
+                if (k < 0 && j <= i)
+                {
+                    continue;
+                }
+                const Vec3 xj = k < 0
+                  ? ps.position[j] : periodic.transformPoint(k, ps.position[j]);
+                const double overlap = reach - (ps.position[i] - xj).norm();
+                if (overlap <= 0)
+                {
+                    continue;
+                }
+                if (k >= 0)
+                {
+                    // each seam contact is seen from both sides
+                    seamOverlap += 0.5*overlap;
+                    nSeam += 1;
+                    continue;
+                }
+                const double phi =
+                    std::atan2(ps.position[i].y(), ps.position[i].x());
+                if (std::abs(phi - 0.5*sectorAngle) < 0.15*sectorAngle)
+                {
+                    middleOverlap += overlap;
+                    ++nMiddle;
+                }
+            }
+        }
+    }
+    ASSERT_GT(nSeam, 40);
+    ASSERT_GT(nMiddle, 40);
+    const double seamMean = seamOverlap/(0.5*nSeam);
+    const double middleMean = middleOverlap/nMiddle;
+    EXPECT_NEAR(seamMean, middleMean, 0.2*middleMean)
+        << nSeam/2 << " seam contacts, " << nMiddle << " middle contacts";
+
+    // Mass per azimuth bin next to each face and in the middle: the seam
+    // neither gathers nor repels particles.
+    double nearLow = 0, nearHigh = 0, middle = 0;
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        // Between neighbour-list rebuilds a particle may sit just across a
+        // face before it is wrapped: bin its azimuth in the sector.
+        const double phi = std::fmod
+        (
+            std::atan2(ps.position[i].y(), ps.position[i].x()) + 2*M_PI,
+            sectorAngle
+        );
+        if (phi < 0.2*sectorAngle) nearLow += ps.mass[i];
+        else if (phi > 0.8*sectorAngle) nearHigh += ps.mass[i];
+        else if (std::abs(phi - 0.5*sectorAngle) < 0.1*sectorAngle)
+        {
+            middle += ps.mass[i];
+        }
+    }
+    EXPECT_NEAR(nearLow, middle, 0.2*middle);
+    EXPECT_NEAR(nearHigh, middle, 0.2*middle);
 }
