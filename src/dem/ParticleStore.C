@@ -75,6 +75,42 @@ void ParticleStore::removeLocal(std::size_t i)
     --nLocal;
 }
 
+namespace
+{
+
+template<class T>
+void permute(std::vector<T>& values, const std::vector<int>& order)
+{
+    std::vector<T> sorted(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        sorted[k] = values[order[k]];
+    }
+    values.swap(sorted);
+}
+
+} // namespace
+
+void ParticleStore::permuteLocal(const std::vector<int>& order)
+{
+    assert(nGhost() == 0 && order.size() == nLocal);
+    permute(position, order);
+    permute(velocity, order);
+    permute(angularVelocity, order);
+    permute(force, order);
+    permute(torque, order);
+    permute(rollingTorque, order);
+    permute(rollingLimit, order);
+    permute(radius, order);
+    permute(mass, order);
+    permute(inertia, order);
+    permute(material, order);
+    permute(sizeClass, order);
+    permute(id, order);
+    permute(image, order);
+    permute(wallHistory, order);
+}
+
 void ParticleStore::clearGhosts()
 {
     position.resize(nLocal);

@@ -80,6 +80,10 @@ struct ParticleStore
     // slot (only while there are no ghosts).
     void removeLocal(std::size_t i);
 
+    // Reorders the local particles: new index k holds old index order[k]
+    // (only while there are no ghosts).
+    void permuteLocal(const std::vector<int>& order);
+
     // Drops every ghost.
     void clearGhosts();
 

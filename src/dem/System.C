@@ -212,6 +212,7 @@ void System::rebuild()
         }
     }
 
+    sortByCell();
     const double rMax = maxRadius();
     updateAxisCore(rMax);
     periodic_.makeGhosts(p, 2*rMax + skin_);
@@ -224,6 +225,55 @@ void System::rebuild()
     );
     listValid_ = true;
     ++nRebuilds_;
+}
+
+void System::sortByCell()
+{
+    // Particles near each other in space are put near each other in
+    // memory, so the contact loop reads neighbours from the cache (the
+    // arrays of a large bed are far bigger than it). Cells of the largest
+    // contact range, ordered z-major: a bed's layers stay together.
+    ParticleStore& p = particles_;
+    const std::size_t n = p.nLocal;
+    if (n < 2)
+    {
+        return;
+    }
+    Vec3 lower = p.position[0], upper = p.position[0];
+    for (std::size_t i = 1; i < n; ++i)
+    {
+        lower = lower.cwiseMin(p.position[i]);
+        upper = upper.cwiseMax(p.position[i]);
+    }
+    if (!lower.allFinite() || !upper.allFinite())
+    {
+        return;     // buildPairs reports it
+    }
+    double cell = 2*maxRadius() + skin_;
+    const Vec3 extent = upper - lower;
+    while
+    (
+        (std::floor(extent.x()/cell) + 1)*(std::floor(extent.y()/cell) + 1)
+       *(std::floor(extent.z()/cell) + 1) > maxCells
+    )
+    {
+        cell *= 2;
+    }
+    const long nx = long(extent.x()/cell) + 1;
+    const long ny = long(extent.y()/cell) + 1;
+    std::vector<std::pair<long, int>> keyed(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 c = (p.position[i] - lower)/cell;
+        keyed[i] = {(long(c.z())*ny + long(c.y()))*nx + long(c.x()), int(i)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<int> order(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        order[k] = keyed[k].second;
+    }
+    p.permuteLocal(order);
 }
 
 void System::buildPairs()

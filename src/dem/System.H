@@ -188,6 +188,7 @@ private:
     }
     bool needsRebuild() const;
     void rebuild();
+    void sortByCell();
     void saveSprings();
     void buildPairs();
     void buildNearWalls();

@@ -203,12 +203,7 @@ TEST(Heap, pouredHeapComesToRestAndStaysAtRest)
         Vec3::Constant(1)
     );
     const double dt = sim.system().timeStep();
-    while (sim.system().time() < 2.5)
-    {
-        sim.step();
-    }
     const ParticleStore& ps = sim.system().particles();
-    ASSERT_GT(ps.nLocal, 350u);
     auto maxSpeed = [&]()
     {
         double v = 0;
@@ -218,7 +213,32 @@ TEST(Heap, pouredHeapComesToRestAndStaysAtRest)
         }
         return v;
     };
-    EXPECT_LT(maxSpeed(), 1e-3);
+    // Comes to rest: after the pour (1.2 s) the last avalanches die out;
+    // rest is every particle slower than 10 um/s for 0.2 s in a row (a
+    // heap that still creeps at 0.1-1 mm/s may yet avalanche).
+    double quietSince = -1;
+    while (sim.system().time() < 5.0)
+    {
+        for (int s = 0; s < 500; ++s)
+        {
+            sim.step();
+        }
+        if (sim.system().time() < 1.2 || maxSpeed() >= 1e-5)
+        {
+            quietSince = -1;
+        }
+        else if (quietSince < 0)
+        {
+            quietSince = sim.system().time();
+        }
+        else if (sim.system().time() - quietSince > 0.2)
+        {
+            break;
+        }
+    }
+    ASSERT_GT(ps.nLocal, 350u);
+    ASSERT_LT(sim.system().time(), 5.0) << "the heap never came to rest";
+    std::cout << "heap at rest from t = " << quietSince << " s\n";
 
     const std::vector<Vec3> atRest(ps.position.begin(), ps.position.begin() + ps.nLocal);
     const long more = long(0.3/dt);
@@ -233,8 +253,8 @@ TEST(Heap, pouredHeapComesToRestAndStaysAtRest)
         height = std::max(height, ps.position[i].z() + ps.radius[i]);
         spread = std::max(spread, std::hypot(ps.position[i].x(), ps.position[i].y()));
     }
-    EXPECT_LT(maxSpeed(), 1e-3);
-    EXPECT_LT(drift, 1e-5) << "particles crept while at rest";
+    EXPECT_LT(maxSpeed(), 1e-5);
+    EXPECT_LT(drift, 1e-6) << "particles crept while at rest";
     // A heap, not a monolayer: its slope height/radius is that of a
     // granular heap of this friction (repose about 20-35 degrees).
     const double slope = std::atan2(height, spread)*180/M_PI;
