@@ -32,8 +32,10 @@ void ParticleStore::addLocal
     material.push_back(materialIndex);
     sizeClass.push_back(sizeClassIndex);
     id.push_back(particleId);
+    asleep.push_back(0);
     image.push_back(ImageShift::Zero());
     wallHistory.emplace_back();
+    quietSteps.push_back(0);
     ++nLocal;
 }
 
@@ -54,8 +56,10 @@ void ParticleStore::removeLocal(std::size_t i)
     material[i] = material[last];
     sizeClass[i] = sizeClass[last];
     id[i] = id[last];
+    asleep[i] = asleep[last];
     image[i] = image[last];
     wallHistory[i] = wallHistory[last];
+    quietSteps[i] = quietSteps[last];
 
     position.pop_back();
     velocity.pop_back();
@@ -70,8 +74,10 @@ void ParticleStore::removeLocal(std::size_t i)
     material.pop_back();
     sizeClass.pop_back();
     id.pop_back();
+    asleep.pop_back();
     image.pop_back();
     wallHistory.pop_back();
+    quietSteps.pop_back();
     --nLocal;
 }
 
@@ -107,8 +113,10 @@ void ParticleStore::permuteLocal(const std::vector<int>& order)
     permute(material, order);
     permute(sizeClass, order);
     permute(id, order);
+    permute(asleep, order);
     permute(image, order);
     permute(wallHistory, order);
+    permute(quietSteps, order);
 }
 
 void ParticleStore::clearGhosts()
@@ -126,6 +134,7 @@ void ParticleStore::clearGhosts()
     material.resize(nLocal);
     sizeClass.resize(nLocal);
     id.resize(nLocal);
+    asleep.resize(nLocal);
     ghostOwner.clear();
     ghostTransform.clear();
 }
@@ -154,6 +163,7 @@ void ParticleStore::addGhost
     material.push_back(material[owner]);
     sizeClass.push_back(sizeClass[owner]);
     id.push_back(id[owner]);
+    asleep.push_back(asleep[owner]);
     ghostOwner.push_back(int(owner));
     ghostTransform.push_back(transform);
 }

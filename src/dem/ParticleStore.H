@@ -46,11 +46,15 @@ struct ParticleStore
     std::vector<int> material;
     std::vector<int> sizeClass;
     std::vector<Label> id;
+    // Resting particles that are not integrated (System.H, sleeping);
+    // ghosts carry their owner's flag.
+    std::vector<char> asleep;
 
     // Local particles only: how many times each crossed a periodic boundary
     // (the transform that maps its stored position to its unwrapped one).
     std::vector<ImageShift> image;
     std::vector<WallContactHistory> wallHistory;
+    std::vector<int> quietSteps;        // consecutive steps at rest
 
     // Ghosts only, indexed from 0 at nLocal: owner's index and the transform
     // that maps the owner onto the ghost.

@@ -247,6 +247,7 @@ void PeriodicBoundary::updateGhosts(ParticleStore& p) const
         p.position[i] = transformPoint(k, p.position[owner]);
         p.velocity[i] = transformVector(k, p.velocity[owner]);
         p.angularVelocity[i] = transformVector(k, p.angularVelocity[owner]);
+        p.asleep[i] = p.asleep[owner];
     }
 }
 

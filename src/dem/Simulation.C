@@ -187,7 +187,8 @@ void Simulation::writeState(const std::string& fileName)
         writeVec(os, p.rollingTorque[i]);
         os << ' ' << hex(p.rollingLimit[i]);
         os << ' ' << p.image[i].x() << ' ' << p.image[i].y() << ' '
-           << p.image[i].z();
+           << p.image[i].z() << ' ' << int(p.asleep[i]) << ' '
+           << p.quietSteps[i];
         const WallContactHistory& h = p.wallHistory[i];
         for (int s = 0; s < WallContactHistory::nSlots; ++s)
         {
@@ -283,6 +284,7 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     std::vector<Vec3> force(n), torque(n), rollingTorque(n);
     std::vector<double> rollingLimit(n);
     std::vector<ImageShift> image(n);
+    std::vector<int> asleep(n), quietSteps(n);
     std::vector<WallContactHistory> history(n);
     for (std::size_t i = 0; i < n && is; ++i)
     {
@@ -297,7 +299,8 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
         torque[i] = readVec(is);
         rollingTorque[i] = readVec(is);
         rollingLimit[i] = readHex(is);
-        is >> image[i].x() >> image[i].y() >> image[i].z();
+        is >> image[i].x() >> image[i].y() >> image[i].z() >> asleep[i]
+           >> quietSteps[i];
         for (int s = 0; s < WallContactHistory::nSlots; ++s)
         {
             is >> history[i].wall[s];
@@ -327,6 +330,8 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     for (std::size_t i = 0; i < n; ++i)
     {
         p.image[i] = image[i];
+        p.asleep[i] = char(asleep[i]);
+        p.quietSteps[i] = quietSteps[i];
         p.wallHistory[i] = history[i];
     }
 

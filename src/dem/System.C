@@ -474,6 +474,10 @@ void System::kick(double halfStep)
     const std::size_t n = p.nLocal;
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (p.asleep[i])
+        {
+            continue;
+        }
         p.velocity[i] += halfStep/p.mass[i]*p.force[i];
         Vec3& w = p.angularVelocity[i];
         w += halfStep/p.inertia[i]*p.torque[i];
@@ -516,7 +520,10 @@ void System::step()
     ParticleStore& p = particles_;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        p.position[i] += dt*p.velocity[i];
+        if (!p.asleep[i])
+        {
+            p.position[i] += dt*p.velocity[i];
+        }
     }
     if (needsRebuild())
     {
@@ -528,6 +535,10 @@ void System::step()
     }
     computeForces();
     kick(0.5*dt);
+    if (sleep_.enabled)
+    {
+        wakeAndSleep();
+    }
 
     ++stepCount_;
     time_ += dt;
@@ -542,6 +553,11 @@ void System::computeForces()
         p.torque[i].setZero();
         p.rollingTorque[i].setZero();
         p.rollingLimit[i] = 0;
+    }
+    if (sleep_.enabled)
+    {
+        touching_.assign(p.nLocal, 0);
+        wakeRequests_.clear();
     }
     pairForces();
     periodic_.foldGhostLoads(p);
@@ -558,6 +574,10 @@ void System::pairForces()
     {
         const int i = pairI_[q];
         const int j = pairJ_[q];
+        if (p.asleep[i] && p.asleep[j])
+        {
+            continue;
+        }
         const Vec3 d = p.position[i] - p.position[j];
         const double ri = p.radius[i], rj = p.radius[j];
         const double radiusSum = ri + rj;
@@ -588,6 +608,10 @@ void System::pairForces()
             materials_.pair(p.material[i], p.material[j]), k, dt,
             pairSpring_[q], load
         );
+        if (sleep_.enabled)
+        {
+            noteContact(i, j, k.contactVelocity.squaredNorm());
+        }
         p.force[i] += load.forceOnI;
         p.torque[i] += load.torqueOnI;
         p.rollingTorque[i] += load.rollingTorqueOnI;
@@ -622,7 +646,7 @@ void System::wallContactForces()
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
         const int begin = nearWallStart_[i], end = nearWallStart_[i + 1];
-        if (begin == end)
+        if (begin == end || p.asleep[i])
         {
             continue;
         }
@@ -715,6 +739,10 @@ void System::wallContactForces()
                 ),
                 k, dt, spring, load
             );
+            if (sleep_.enabled)
+            {
+                touching_[i] = 1;
+            }
             p.force[i] += load.forceOnI;
             p.torque[i] += load.torqueOnI;
             p.rollingTorque[i] += load.rollingTorqueOnI;
@@ -722,6 +750,76 @@ void System::wallContactForces()
             wallForce_[t.wall] -= load.forceOnI;
         }
     }
+}
+
+void System::noteContact(int i, int j, double contactSpeed2)
+{
+    const ParticleStore& p = particles_;
+    const int ownerJ =
+        p.isGhost(j) ? p.ghostOwner[j - p.nLocal] : j;
+    touching_[i] = 1;
+    touching_[ownerJ] = 1;
+    if (p.asleep[i] != p.asleep[j]
+     && contactSpeed2 > sleep_.wakeSpeed*sleep_.wakeSpeed)
+    {
+        wakeRequests_.push_back(p.asleep[i] ? i : ownerJ);
+    }
+}
+
+void System::wakeAndSleep()
+{
+    ParticleStore& p = particles_;
+    // Woken particles restart from rest: the first half kick of the next
+    // step must not use this step's incomplete load.
+    for (const int i : wakeRequests_)
+    {
+        if (p.asleep[i])
+        {
+            p.asleep[i] = 0;
+            p.quietSteps[i] = 0;
+            p.force[i].setZero();
+            p.torque[i].setZero();
+            p.rollingTorque[i].setZero();
+            p.rollingLimit[i] = 0;
+        }
+    }
+    const double limit2 = sleep_.speed*sleep_.speed;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.asleep[i])
+        {
+            continue;
+        }
+        const double r = p.radius[i];
+        if
+        (
+            touching_[i]
+         && p.velocity[i].squaredNorm() < limit2
+         && p.angularVelocity[i].squaredNorm()*r*r < limit2
+        )
+        {
+            if (++p.quietSteps[i] >= sleep_.steps)
+            {
+                p.asleep[i] = 1;
+                p.velocity[i].setZero();
+                p.angularVelocity[i].setZero();
+            }
+        }
+        else
+        {
+            p.quietSteps[i] = 0;
+        }
+    }
+}
+
+std::size_t System::nAsleep() const
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < particles_.nLocal; ++i)
+    {
+        n += particles_.asleep[i];
+    }
+    return n;
 }
 
 std::size_t System::nContacts() const

@@ -10,6 +10,14 @@
 //   F, T = gravity + contacts               (SPEC §2 contact law)
 //   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
 //
+// Sleeping (off by default; SPEC §7, "skip what a scene does not need"): a
+// particle that has touched something and moved slower than `speed` (its
+// centre and its surface spin) for `steps` steps in a row falls asleep: it
+// is no longer integrated, and contacts between two sleeping particles are
+// not evaluated (their springs are kept). A contact of a sleeping particle
+// with an awake one whose contact point moves faster than `wakeSpeed` wakes
+// it at the end of the step; it restarts from rest with all its contacts.
+//
 // Rolling friction acts per particle after the other torques in each half
 // kick: if the sum of its contacts' limits mu_r |Fn| Rr can stop the spin
 // within the half step, the spin is set to zero (static rolling friction,
@@ -30,6 +38,14 @@
 
 namespace dem
 {
+
+struct SleepSettings
+{
+    bool enabled = false;
+    double speed = 1e-4;        // m/s
+    int steps = 2000;
+    double wakeSpeed = 1e-3;    // m/s
+};
 
 class System
 {
@@ -82,6 +98,10 @@ public:
     double timeStep() const { return timeStep_; }
     const Vec3& gravity() const { return gravity_; }
     void setTime(double t, long steps) { time_ = t; stepCount_ = steps; }
+
+    void setSleep(const SleepSettings& settings) { sleep_ = settings; }
+    const SleepSettings& sleep() const { return sleep_; }
+    std::size_t nAsleep() const;
 
     // Radius of the axis core (0 without rotational periodicity).
     double axisCoreRadius() const { return axisCoreRadius_; }
@@ -179,6 +199,10 @@ private:
     std::vector<Vec3> wallForce_;
     std::vector<WallTouch> touchBuffer_;
 
+    SleepSettings sleep_;
+    std::vector<char> touching_;        // local: had a contact this step
+    std::vector<int> wakeRequests_;     // local indices
+
     double maxRadius() const;
     void updateAxisCore(double rMax);
     int wallMaterial(int wall, int particleMaterial) const
@@ -196,6 +220,8 @@ private:
     void pairForces();
     void wallContactForces();
     void kick(double halfStep);
+    void wakeAndSleep();
+    void noteContact(int i, int j, double contactSpeed2);
 
     // Key of pair p and whether its pairI_ particle is the key's A side.
     SpringKey springKey(int i, int j, bool& iIsA) const;

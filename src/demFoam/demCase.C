@@ -458,6 +458,25 @@ void demCase::read()
         toVec3(dict.get<vector>("gravity")), dt, skin
     );
 
+    // Resting particles not integrated (System.H, sleeping)
+    if (dict.found("sleep"))
+    {
+        const dictionary& d = dict.subDict("sleep");
+        dem::SleepSettings sleep;
+        sleep.enabled = d.get<bool>("enabled");
+        sleep.speed = d.lookupOrDefault<scalar>("speed", sleep.speed);
+        sleep.steps = d.lookupOrDefault<label>("steps", sleep.steps);
+        sleep.wakeSpeed =
+            d.lookupOrDefault<scalar>("wakeSpeed", sleep.wakeSpeed);
+        if (!(sleep.speed > 0 && sleep.wakeSpeed >= sleep.speed && sleep.steps > 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "needs speed > 0, wakeSpeed >= speed and steps > 0"
+                << exit(FatalIOError);
+        }
+        system.setSleep(sleep);
+    }
+
     // Insertion
     std::vector<dem::Inserter> inserters;
     if (dict.found("insertion"))
@@ -625,7 +644,8 @@ void demCase::report(Ostream& os) const
     std::ostringstream line;
     line.precision(4);
     line<< "DEM: t = " << system.time() << " s, particles "
-        << system.particles().nLocal << ", " << stepsPerSecond
+        << system.particles().nLocal << " (" << system.nAsleep()
+        << " asleep), " << stepsPerSecond
         << " steps/s, dt = " << 100*dt/rayleighTime_ << "% T_R = "
         << 100*dt/contactTime_ << "% t_c(" << impactSpeed_ << " m/s), KE "
         << system.particles().kineticEnergy() << " J, ledger "

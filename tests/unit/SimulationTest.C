@@ -263,3 +263,152 @@ TEST(Heap, pouredHeapComesToRestAndStaysAtRest)
     EXPECT_GT(slope, 12);
     EXPECT_LT(slope, 45);
 }
+
+namespace
+{
+
+// The heap of the Heap test (rough floor, 5 and 8 mm spheres poured from a
+// narrow region over 1.2 s), with or without sleeping.
+Simulation heapPour(bool sleeping)
+{
+    Material p = test::dri(), w = test::steel();
+    w.slidingFriction = 0.9;
+    w.rollingFriction = 0.3;
+    System system
+    (
+        test::particleAndWall(p, w), test::floorOnly(1),
+        PeriodicBoundary(), Vec3(0, 0, -9.81),
+        0.2*test::rayleighTime(p, 0.0025), 0.001
+    );
+    SleepSettings sleep;
+    sleep.enabled = sleeping;
+    system.setSleep(sleep);
+    InsertionRegion region;
+    region.lower = Vec3(-0.012, -0.012, 0.01);
+    region.upper = Vec3(0.012, 0.012, 0.06);
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region,
+        std::vector<SizeClass>{{"d5", 0.005, 0.5, 0}, {"d8", 0.008, 0.5, 0}},
+        0.15, 0.0, 1.2, Vec3::Zero(), 7
+    );
+    return Simulation
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
+    );
+}
+
+// Height of the top and mass-weighted mean distance from the axis.
+void heapShape(const ParticleStore& ps, double& height, double& meanRadius)
+{
+    height = 0;
+    double moment = 0;
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        height = std::max(height, ps.position[i].z() + ps.radius[i]);
+        moment += ps.mass[i]*std::hypot(ps.position[i].x(), ps.position[i].y());
+    }
+    meanRadius = moment/ps.totalMass();
+}
+
+} // namespace
+
+TEST(Sleeping, restingParticlesSleepWakeWhenHitAndChangeNothing)
+{
+    // The same heap poured with and without sleeping: nearly every particle
+    // of the settled heap sleeps and the heap has the same height and mean
+    // radius within the scatter of a heap (a diameter; 10%). A sphere
+    // dropped on it wakes the particles it hits without sinking into the
+    // sleeping ones, and everything sleeps again.
+    Simulation awake = heapPour(false);
+    Simulation sleeping = heapPour(true);
+    while (awake.system().time() < 3.0)
+    {
+        awake.step();
+        sleeping.step();
+    }
+    const ParticleStore& pa = awake.system().particles();
+    const ParticleStore& ps = sleeping.system().particles();
+    ASSERT_EQ(pa.nLocal, ps.nLocal);
+    EXPECT_GT(sleeping.system().nAsleep(), 0.9*ps.nLocal);
+    double ha, ra, hs, rs;
+    heapShape(pa, ha, ra);
+    heapShape(ps, hs, rs);
+    EXPECT_NEAR(hs, ha, 0.008) << "heap height";
+    EXPECT_NEAR(rs, ra, 0.1*ra) << "heap mean radius";
+
+    const Label dropId = 100000;
+    sleeping.system().addParticle
+    (
+        dropId, Vec3(0, 0, hs + 0.02), Vec3(0, 0, -0.5), Vec3::Zero(), 0.004,
+        0, 1
+    );
+    const std::size_t asleepBefore = sleeping.system().nAsleep();
+    std::size_t fewestAsleep = asleepBefore;
+    double deepest = 0;
+    while (sleeping.system().time() < 4.0)
+    {
+        sleeping.step();
+        fewestAsleep = std::min(fewestAsleep, sleeping.system().nAsleep());
+        for (std::size_t i = 0; i < ps.nLocal; ++i)
+        {
+            if (ps.id[i] != dropId)
+            {
+                continue;
+            }
+            for (std::size_t j = 0; j < ps.nLocal; ++j)
+            {
+                if (j != i)
+                {
+                    const double overlap = ps.radius[i] + ps.radius[j]
+                      - (ps.position[i] - ps.position[j]).norm();
+                    deepest = std::max(deepest, overlap/ps.radius[j]);
+                }
+            }
+        }
+    }
+    EXPECT_LT(fewestAsleep, asleepBefore) << "the impact woke particles";
+    EXPECT_GT(sleeping.system().nAsleep(), 0.9*ps.nLocal) << "asleep again";
+    // An elastic impact at about 0.8 m/s overlaps some 5% of the smaller
+    // radius (Hertz); a particle sinking into unresponsive sleepers would
+    // reach 100%.
+    EXPECT_LT(deepest, 0.15) << "sleeping particles still push back";
+}
+
+TEST(Sleeping, restartIsBitwiseWithSleepingParticles)
+{
+    const long n = 40000;
+    const std::string file = ::testing::TempDir() + "/burdenDemStateSleep";
+
+    Simulation continuous = heapPour(true);
+    for (long s = 0; s < n; ++s)
+    {
+        continuous.step();
+    }
+    const std::size_t asleep = continuous.system().nAsleep();
+    continuous.writeState(file);
+    for (long s = 0; s < n; ++s)
+    {
+        continuous.step();
+    }
+    Simulation restarted = heapPour(true);
+    restarted.readState(file);
+    for (long s = 0; s < n; ++s)
+    {
+        restarted.step();
+    }
+    std::remove(file.c_str());
+    EXPECT_GT(asleep, 0u);
+    const ParticleStore& a = continuous.system().particles();
+    const ParticleStore& b = restarted.system().particles();
+    ASSERT_EQ(a.nLocal, b.nLocal);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.nLocal; ++i)
+    {
+        differing += a.position[i] != b.position[i]
+            || a.velocity[i] != b.velocity[i] || a.asleep[i] != b.asleep[i];
+    }
+    EXPECT_EQ(differing, 0u);
+}
