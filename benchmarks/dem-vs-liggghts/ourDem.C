@@ -483,6 +483,13 @@ int run(int argc, char** argv)
         std::move(table), std::move(walls), dem::PeriodicBoundary(), gravity,
         dt, skin
     );
+    // No shortcuts (README "Every shortcut is off"): sleeping of resting
+    // particles is off by default; switched off here explicitly all the same.
+    {
+        dem::SleepSettings sleep = system.sleep();
+        sleep.enabled = false;
+        system.setSleep(sleep);
+    }
 
     // Bed particles
     std::set<long long> ids;
@@ -615,10 +622,11 @@ int run(int argc, char** argv)
         std::printf("ROW %s\n", row);
         std::printf("phase %-6s: %ld steps in %.2f s wall, %.2f s CPU "
                     "(%.4g particle-steps/s); neighbour builds %ld, "
-                    "pairs %zu (%.2f per particle), contacts %zu\n",
+                    "pairs %zu (%.2f per particle), contacts %zu, asleep %zu\n",
                     phaseName[k], steps[k], wall, cpu, n*double(steps[k])/wall,
                     system.nRebuilds() - rebuilds0, system.nPairs(),
-                    double(system.nPairs())/n, system.nContacts());
+                    double(system.nPairs())/n, system.nContacts(),
+                    system.nAsleep());
         std::printf("end of %-6s: particles %zu; bed height (phi drops to "
                     "phi_bulk/2) %.4f m; bulk solid fraction %.3f; highest "
                     "particle top %.4f m; mean centre height %.4f m; speed "
