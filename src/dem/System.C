@@ -129,12 +129,11 @@ bool System::needsRebuild() const
     {
         return true;
     }
-    const double limit2 = 0.25*skin_*skin_;
     const std::size_t n = particles_.nLocal;
     for (std::size_t i = 0; i < n; ++i)
     {
         if ((particles_.position[i] - positionAtBuild_[i]).squaredNorm()
-          > limit2)
+          > allowedMove2_[i])
         {
             return true;
         }
@@ -218,6 +217,21 @@ void System::rebuild()
     periodic_.makeGhosts(p, 2*rMax + skin_);
     buildPairs();
     buildNearWalls();
+
+    // How far each particle may move before the list must be rebuilt: half
+    // its clearance, never less than half the skin (System.H).
+    allowedMove2_.resize(p.nLocal);
+    const double margin = 2*rMax + skin_;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        double c = clearance_[i];
+        if (periodic_.kind() != PeriodicBoundary::Kind::none)
+        {
+            c = std::min(c, 2*(periodic_.distanceToBoundary(p.position[i]) - margin));
+        }
+        const double move = 0.5*std::max(skin_, c);
+        allowedMove2_[i] = move*move;
+    }
 
     positionAtBuild_.assign
     (
@@ -385,6 +399,29 @@ void System::buildPairs()
         return false;
     };
 
+    // Clearance: the smallest gap to another particle. Centres outside the
+    // 27 cells around a particle are at least a cell away.
+    const double rMax = maxRadius();
+    clearance_.resize(p.nLocal);
+    std::vector<char> seenNeighbour(p.nLocal, 0);
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        clearance_[i] = cell - p.radius[i] - rMax;
+    }
+    auto ownerOf = [&](int j)
+    {
+        return p.isGhost(j) ? p.ghostOwner[j - p.nLocal] : j;
+    };
+    auto noteGap = [&](int i, int j, double distance2)
+    {
+        const double gap = std::sqrt(distance2) - p.radius[i] - p.radius[j];
+        const int o = ownerOf(j);
+        clearance_[i] = std::min(clearance_[i], gap);
+        clearance_[o] = std::min(clearance_[o], gap);
+        seenNeighbour[i] = 1;
+        seenNeighbour[o] = 1;
+    };
+
     for (const int i : sorted)
     {
         if (p.isGhost(i))
@@ -416,13 +453,65 @@ void System::buildPairs()
                     continue;
                 }
                 const double reach = ri + p.radius[j];
-                if ((p.position[j] - xi).squaredNorm() < reach*reach)
+                const double distance2 = (p.position[j] - xi).squaredNorm();
+                noteGap(i, j, distance2);
+                if (distance2 < reach*reach)
                 {
                     pairI_.push_back(i);
                     pairJ_.push_back(j);
                     pairReaction_.push_back(reaction);
                     pairSpring_.push_back(Vec3::Zero());
                 }
+            }
+        }
+    }
+
+    // A particle with nothing in its 27 cells (in free flight) looks further,
+    // shell by shell, so that it may fly far before forcing a rebuild.
+    const int maxShell = 8;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (seenNeighbour[i])
+        {
+            continue;
+        }
+        int cx, cy, cz;
+        cellIndex(p.position[i], cx, cy, cz);
+        bool found = false;
+        for (int shell = 2; shell <= maxShell && !found; ++shell)
+        {
+            for (int dz = std::max(cz - shell, 0); dz <= std::min(cz + shell, nz - 1); ++dz)
+            for (int dy = std::max(cy - shell, 0); dy <= std::min(cy + shell, ny - 1); ++dy)
+            for (int dx = std::max(cx - shell, 0); dx <= std::min(cx + shell, nx - 1); ++dx)
+            {
+                if
+                (
+                    std::max({std::abs(dx - cx), std::abs(dy - cy), std::abs(dz - cz)})
+                 != shell
+                )
+                {
+                    continue;
+                }
+                const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
+                for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+                {
+                    const int j = sorted[s];
+                    if (ownerOf(j) == int(i))
+                    {
+                        continue;
+                    }
+                    const double gap = (p.position[j] - p.position[i]).norm()
+                      - p.radius[i] - p.radius[j];
+                    clearance_[i] = std::min(clearance_[i], gap);
+                    found = true;
+                }
+            }
+            if (!found)
+            {
+                clearance_[i] = std::max
+                (
+                    clearance_[i], shell*cell - p.radius[i] - rMax
+                );
             }
         }
     }
@@ -457,9 +546,11 @@ void System::buildNearWalls()
     {
         for (int w = 0; w < walls_.size(); ++w)
         {
-            // Within reach before the next rebuild: each particle moves at
-            // most skin/2 until then.
-            if (walls_.gap(w, p.position[i], p.radius[i]) < 0.5*skin_)
+            // Within reach before the next rebuild: a particle moves at most
+            // half its clearance (walls included), and at least skin/2.
+            const double gap = walls_.gap(w, p.position[i], p.radius[i]);
+            clearance_[i] = std::min(clearance_[i], gap);
+            if (gap < 0.5*skin_)
             {
                 nearWall_.push_back(w);
             }

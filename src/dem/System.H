@@ -26,6 +26,23 @@
 // zero at most, never past it. So the torque never exceeds its limit, never
 // reverses the rolling, and a resting heap comes to rest instead of
 // jittering (SPEC §2).
+//
+// The neighbour list is a Verlet list of pairs closer than ri + rj + skin,
+// found with a cell list; it holds each physical pair once (pairs with
+// ghosts from the side of the smaller particle id) and carries the
+// tangential spring of every contact, also when a contact moves across a
+// periodic boundary. A particle may move half its clearance (the gap to the
+// nearest other particle or wall at the last build, at least the skin)
+// before the list is rebuilt: two particles then stay apart unless listed,
+// as their gap exceeds the sum of their moves. So particles in free flight
+// far from everything, like a falling stream, do not force a rebuild every
+// few steps (SPEC §7).
+//
+// Near the axis of a rotational periodic sector a sphere would overlap its
+// own images in the neighbouring sectors (below rho = R/sin(theta/2)), which
+// no real vessel allows and which jams the sector. The system therefore
+// keeps an axis core: a cylinder of radius rMax (1/sin(theta/2) - 1) about
+// the axis that particles meet as they would meet another particle.
 #pragma once
 
 #include "Material.H"
@@ -174,6 +191,8 @@ private:
     double axisCoreRadius_ = 0;
 
     std::vector<Vec3> positionAtBuild_;
+    std::vector<double> clearance_;     // local: gap to the nearest body
+    std::vector<double> allowedMove2_;  // local: squared move before rebuild
     bool listValid_ = false;
     bool forcesValid_ = false;
     long nRebuilds_ = 0;
