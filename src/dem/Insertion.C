@@ -166,12 +166,20 @@ bool Inserter::fits
             }
         }
     }
+    // gap() is exact for analytic walls and a lower bound (the bounding
+    // box) for meshes: where it says "maybe", ask for the touches.
     const WallSet& walls = system.walls();
+    std::vector<WallTouch> touches;
     for (int w = 0; w < walls.size(); ++w)
     {
         if (walls.gap(w, x, r) < 0)
         {
-            return false;
+            touches.clear();
+            walls.findTouches(w, x, r, touches);
+            if (!touches.empty())
+            {
+                return false;
+            }
         }
     }
     return true;

@@ -654,6 +654,16 @@ void demCase::report(Ostream& os) const
         << (ledger.countImbalance() == 0 ? " ok" : " LOST")
         << " (mass in " << ledger.insertedMass << " kg), left "
         << eta << " s";
+    long deferred = 0;
+    for (const dem::Inserter& inserter : simulation_->inserters())
+    {
+        deferred += inserter.nDeferred();
+    }
+    if (deferred > 0)
+    {
+        line<< ", insertion deferred " << deferred
+            << " times (no room in the region)";
+    }
     os  << line.str().c_str() << endl;
     if (ledger.countImbalance() != 0)
     {
