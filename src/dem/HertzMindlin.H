@@ -72,7 +72,9 @@ struct ContactLoad
     double normalForce;     // |Fn| after the clamp
 };
 
-inline void hertzMindlin
+// Inlined into the contact loops: a call per contact costs more than the
+// force itself.
+inline __attribute__((always_inline)) void hertzMindlin
 (
     const PairCoefficients& c,
     const ContactKinematics& k,
@@ -111,7 +113,7 @@ inline void hertzMindlin
     tangentialOverlap += vt*dt;
 
     const double st = 8*c.effectiveShear*rootRd;
-    const double ct = dampingFactor*std::sqrt(st*k.effectiveMass);
+    const double ct = cn*c.tangentialDampingRatio;  // sqrt(St/Sn) cn
     const double ftLimit = c.slidingFriction*fnMag;
     Vec3 ft = -st*tangentialOverlap;
     const double springMag2 = ft.squaredNorm();

@@ -2,6 +2,7 @@
 #include "InputError.H"
 #include "RestitutionCalibration.H"
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -179,6 +180,8 @@ MaterialTable::MaterialTable
                 mb, mb.rollingFriction
             );
             p.dampingBeta = cachedDampingBeta(p.restitution);
+            p.tangentialDampingRatio =
+                std::sqrt(4*p.effectiveShear/p.effectiveYoungs);
         }
     }
 }

@@ -52,6 +52,7 @@ struct PairCoefficients
     double effectiveShear;          // G*, 1/G* = 2(2-nu_i)(1+nu_i)/E_i + ...
     double restitution;             // e set for this pair
     double dampingBeta;             // beta used in 2 sqrt(5/6) beta sqrt(S m*)
+    double tangentialDampingRatio;  // ct/cn = sqrt(St/Sn) = sqrt(4 G*/E*)
     double slidingFriction;
     double rollingFriction;
 };

@@ -170,6 +170,7 @@ void System::saveSprings()
     {
         return;
     }
+    savedSprings_.reserve(savedSprings_.size() + pairI_.size()/2);
     for (std::size_t p = 0; p < pairI_.size(); ++p)
     {
         if (pairSpring_[p].squaredNorm() == 0)
@@ -399,8 +400,9 @@ void System::buildPairs()
         return false;
     };
 
-    // Clearance: the smallest gap to another particle. Centres outside the
-    // 27 cells around a particle are at least a cell away.
+    // Clearance of an isolated particle: the smallest gap to another
+    // particle. Centres outside the 27 cells around a particle are at least
+    // a cell away.
     const double rMax = maxRadius();
     clearance_.resize(p.nLocal);
     std::vector<char> seenNeighbour(p.nLocal, 0);
@@ -412,14 +414,12 @@ void System::buildPairs()
     {
         return p.isGhost(j) ? p.ghostOwner[j - p.nLocal] : j;
     };
-    auto noteGap = [&](int i, int j, double distance2)
+    // A particle with any other in its 27 cells keeps the skin as its
+    // clearance (cheap and safe); only the isolated ones look further.
+    auto noteNeighbour = [&](int i, int j)
     {
-        const double gap = std::sqrt(distance2) - p.radius[i] - p.radius[j];
-        const int o = ownerOf(j);
-        clearance_[i] = std::min(clearance_[i], gap);
-        clearance_[o] = std::min(clearance_[o], gap);
         seenNeighbour[i] = 1;
-        seenNeighbour[o] = 1;
+        seenNeighbour[ownerOf(j)] = 1;
     };
 
     for (const int i : sorted)
@@ -454,7 +454,7 @@ void System::buildPairs()
                 }
                 const double reach = ri + p.radius[j];
                 const double distance2 = (p.position[j] - xi).squaredNorm();
-                noteGap(i, j, distance2);
+                noteNeighbour(i, j);
                 if (distance2 < reach*reach)
                 {
                     pairI_.push_back(i);
@@ -473,6 +473,7 @@ void System::buildPairs()
     {
         if (seenNeighbour[i])
         {
+            clearance_[i] = 0;      // moves skin/2
             continue;
         }
         int cx, cy, cz;
@@ -563,16 +564,19 @@ void System::kick(double halfStep)
 {
     ParticleStore& p = particles_;
     const std::size_t n = p.nLocal;
+    const bool sleeping = sleep_.enabled;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (p.asleep[i])
+        if (sleeping && p.asleep[i])
         {
             continue;
         }
         p.velocity[i] += halfStep/p.mass[i]*p.force[i];
         Vec3& w = p.angularVelocity[i];
-        w += halfStep/p.inertia[i]*p.torque[i];
-        if (w.norm() <= halfStep/p.inertia[i]*p.rollingLimit[i])
+        const double perInertia = halfStep/p.inertia[i];
+        w += perInertia*p.torque[i];
+        const double stop = perInertia*p.rollingLimit[i];
+        if (w.squaredNorm() <= stop*stop)
         {
             // Static rolling friction: the contacts' resistance can stop
             // the spin within this half step, so it holds the particle
@@ -585,7 +589,7 @@ void System::kick(double halfStep)
             const double rollingMagnitude = rolling.norm();
             if (rollingMagnitude > 0)
             {
-                const double change = halfStep/p.inertia[i]*rollingMagnitude;
+                const double change = perInertia*rollingMagnitude;
                 const Vec3 direction = rolling/rollingMagnitude;
                 const double opposed = -w.dot(direction);
                 w += (opposed > 0 ? std::min(change, opposed) : change)
@@ -660,12 +664,13 @@ void System::pairForces()
 {
     ParticleStore& p = particles_;
     const double dt = timeStep_;
+    const bool sleeping = sleep_.enabled;
     const std::size_t nPair = pairI_.size();
     for (std::size_t q = 0; q < nPair; ++q)
     {
         const int i = pairI_[q];
         const int j = pairJ_[q];
-        if (p.asleep[i] && p.asleep[j])
+        if (sleeping && p.asleep[i] && p.asleep[j])
         {
             continue;
         }
@@ -681,7 +686,7 @@ void System::pairForces()
         const double distance = std::sqrt(distance2);
 
         ContactKinematics k;
-        k.normal = d/distance;
+        k.normal = d*(1/distance);
         k.overlap = radiusSum - distance;
         k.effectiveRadius = ri*rj/radiusSum;
         k.effectiveMass = p.mass[i]*p.mass[j]/(p.mass[i] + p.mass[j]);

@@ -31,12 +31,13 @@
 // found with a cell list; it holds each physical pair once (pairs with
 // ghosts from the side of the smaller particle id) and carries the
 // tangential spring of every contact, also when a contact moves across a
-// periodic boundary. A particle may move half its clearance (the gap to the
-// nearest other particle or wall at the last build, at least the skin)
-// before the list is rebuilt: two particles then stay apart unless listed,
-// as their gap exceeds the sum of their moves. So particles in free flight
-// far from everything, like a falling stream, do not force a rebuild every
-// few steps (SPEC §7).
+// periodic boundary. The list is rebuilt when a particle has moved half the
+// skin, except a particle that had nothing within its 27 cells at the last
+// build: it may move half its clearance (the gap to the nearest other
+// particle or wall, at least the skin). Two particles then stay apart
+// unless listed, as their gap exceeds the sum of their moves; and particles
+// in free flight far from everything, like a falling stream, do not force a
+// rebuild every few steps (SPEC §7).
 //
 // Near the axis of a rotational periodic sector a sphere would overlap its
 // own images in the neighbouring sectors (below rho = R/sin(theta/2)), which
