@@ -23,6 +23,60 @@ constexpr double sameWallContactCosine = 0.5;
 // particle far away must not make it huge, so cells grow past this count.
 constexpr double maxCells = 1 << 24;
 
+// Bounding box of the first n points; false if a point is not finite.
+bool boundingBox
+(
+    const std::vector<Vec3>& x, std::size_t n, Vec3& lower, Vec3& upper
+)
+{
+    lower = x[0];
+    upper = x[0];
+    for (std::size_t i = 1; i < n; ++i)
+    {
+        lower = lower.cwiseMin(x[i]);
+        upper = upper.cwiseMax(x[i]);
+    }
+    return lower.allFinite() && upper.allFinite();
+}
+
+// A dense grid of cubic cells over lower..upper, no smaller than minCell
+// and no more than maxCells of them.
+struct CellGrid
+{
+    Vec3 lower;
+    double cell;
+    int nx, ny, nz;
+
+    CellGrid(const Vec3& lo, const Vec3& hi, double minCell)
+    :
+        lower(lo),
+        cell(minCell)
+    {
+        const Vec3 extent = hi - lo;
+        while
+        (
+            (std::floor(extent.x()/cell) + 1)*(std::floor(extent.y()/cell) + 1)
+           *(std::floor(extent.z()/cell) + 1) > maxCells
+        )
+        {
+            cell *= 2;
+        }
+        nx = int(extent.x()/cell) + 1;
+        ny = int(extent.y()/cell) + 1;
+        nz = int(extent.z()/cell) + 1;
+    }
+
+    std::size_t size() const { return std::size_t(nx)*ny*nz; }
+
+    std::size_t index(const Vec3& x, int& cx, int& cy, int& cz) const
+    {
+        cx = std::min(int((x.x() - lower.x())/cell), nx - 1);
+        cy = std::min(int((x.y() - lower.y())/cell), ny - 1);
+        cz = std::min(int((x.z() - lower.z())/cell), nz - 1);
+        return (std::size_t(cz)*ny + cy)*nx + cx;
+    }
+};
+
 } // namespace
 
 std::size_t System::SpringKeyHash::operator()(const SpringKey& k) const
@@ -254,33 +308,17 @@ void System::sortByCell()
     {
         return;
     }
-    Vec3 lower = p.position[0], upper = p.position[0];
-    for (std::size_t i = 1; i < n; ++i)
-    {
-        lower = lower.cwiseMin(p.position[i]);
-        upper = upper.cwiseMax(p.position[i]);
-    }
-    if (!lower.allFinite() || !upper.allFinite())
+    Vec3 lower, upper;
+    if (!boundingBox(p.position, n, lower, upper))
     {
         return;     // buildPairs reports it
     }
-    double cell = 2*maxRadius() + skin_;
-    const Vec3 extent = upper - lower;
-    while
-    (
-        (std::floor(extent.x()/cell) + 1)*(std::floor(extent.y()/cell) + 1)
-       *(std::floor(extent.z()/cell) + 1) > maxCells
-    )
-    {
-        cell *= 2;
-    }
-    const long nx = long(extent.x()/cell) + 1;
-    const long ny = long(extent.y()/cell) + 1;
-    std::vector<std::pair<long, int>> keyed(n);
+    const CellGrid grid(lower, upper, 2*maxRadius() + skin_);
+    std::vector<std::pair<std::size_t, int>> keyed(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Vec3 c = (p.position[i] - lower)/cell;
-        keyed[i] = {(long(c.z())*ny + long(c.y()))*nx + long(c.x()), int(i)};
+        int cx, cy, cz;
+        keyed[i] = {grid.index(p.position[i], cx, cy, cz), int(i)};
     }
     std::sort(keyed.begin(), keyed.end());
     std::vector<int> order(n);
@@ -306,15 +344,8 @@ void System::buildPairs()
 
     // Cell list over the bounding box, cells no smaller than the largest
     // contact range so the 27 neighbouring cells hold every candidate.
-    Vec3 lower = p.position[0], upper = p.position[0];
-    for (std::size_t i = 1; i < n; ++i)
-    {
-        lower = lower.cwiseMin(p.position[i]);
-        upper = upper.cwiseMax(p.position[i]);
-    }
-    const double range = 2*maxRadius() + skin_;
-    double cell = range;
-    if (!lower.allFinite() || !upper.allFinite())
+    Vec3 lower, upper;
+    if (!boundingBox(p.position, n, lower, upper))
     {
         throw std::runtime_error
         (
@@ -322,27 +353,15 @@ void System::buildPairs()
           + std::to_string(time_) + " s (the step is unstable)"
         );
     }
-    const Vec3 extent = upper - lower;
-    while
-    (
-        (std::floor(extent.x()/cell) + 1)*(std::floor(extent.y()/cell) + 1)
-       *(std::floor(extent.z()/cell) + 1) > maxCells
-    )
-    {
-        cell *= 2;
-    }
-    const int nx = int(extent.x()/cell) + 1;
-    const int ny = int(extent.y()/cell) + 1;
-    const int nz = int(extent.z()/cell) + 1;
+    const CellGrid grid(lower, upper, 2*maxRadius() + skin_);
+    const double cell = grid.cell;
+    const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
     auto cellIndex = [&](const Vec3& x, int& cx, int& cy, int& cz)
     {
-        cx = std::min(int((x.x() - lower.x())/cell), nx - 1);
-        cy = std::min(int((x.y() - lower.y())/cell), ny - 1);
-        cz = std::min(int((x.z() - lower.z())/cell), nz - 1);
-        return (std::size_t(cz)*ny + cy)*nx + cx;
+        return grid.index(x, cx, cy, cz);
     };
 
-    const std::size_t nCells = std::size_t(nx)*ny*nz;
+    const std::size_t nCells = grid.size();
     std::vector<int> cellStart(nCells + 1, 0);
     std::vector<std::size_t> cellOf(n);
     for (std::size_t i = 0; i < n; ++i)
