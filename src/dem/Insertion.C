@@ -125,7 +125,6 @@ double Inserter::particleMass(const System& system, int c) const
 bool Inserter::fits
 (
     const System& system,
-    const std::vector<int>& nearby,
     double largestRadius,
     const Vec3& x,
     double r
@@ -155,7 +154,7 @@ bool Inserter::fits
     {
         return false;
     }
-    for (const int j : nearby)
+    for (std::size_t j = 0; j < p.nLocal; ++j)
     {
         const double reach = r + p.radius[j];
         for (int c = 0; c < nCopies; ++c)
@@ -166,20 +165,12 @@ bool Inserter::fits
             }
         }
     }
-    // gap() is exact for analytic walls and a lower bound (the bounding
-    // box) for meshes: where it says "maybe", ask for the touches.
     const WallSet& walls = system.walls();
-    std::vector<WallTouch> touches;
     for (int w = 0; w < walls.size(); ++w)
     {
-        if (walls.gap(w, x, r) < 0)
+        if (walls.overlaps(w, x, r))
         {
-            touches.clear();
-            walls.findTouches(w, x, r, touches);
-            if (!touches.empty())
-            {
-                return false;
-            }
+            return false;
         }
     }
     return true;
@@ -198,15 +189,13 @@ int Inserter::insertDue(System& system, Label& nextId)
         return 0;
     }
 
-    // Every local particle is a candidate neighbour: a candidate's periodic
-    // images may reach anywhere near the boundaries, and this runs only
-    // when a particle is due.
+    // fits() tests against every local particle (those inserted now
+    // included): a candidate's periodic images may reach anywhere near the
+    // boundaries, and this runs only when a particle is due.
     const ParticleStore& p = system.particles();
-    std::vector<int> nearby(p.nLocal);
     double largestRadius = 0;
-    for (std::size_t i = 0; i < nearby.size(); ++i)
+    for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        nearby[i] = int(i);
         largestRadius = std::max(largestRadius, p.radius[i]);
     }
     for (const SizeClass& sc : classes_)
@@ -239,13 +228,12 @@ int Inserter::insertDue(System& system, Label& nextId)
                     "region too small for class " + sc.name
                 );
             }
-            if (fits(system, nearby, largestRadius, x, r))
+            if (fits(system, largestRadius, x, r))
             {
                 system.addParticle
                 (
                     nextId++, x, velocity_, Vec3::Zero(), r, sc.material, c
                 );
-                nearby.push_back(int(p.nLocal) - 1);
                 classMass_[c] += m;
                 total += m;
                 ++insertedCount_;

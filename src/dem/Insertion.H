@@ -110,7 +110,6 @@ private:
     bool fits
     (
         const System& system,
-        const std::vector<int>& nearby,
         double largestRadius,
         const Vec3& x,
         double r

@@ -43,41 +43,15 @@ void ParticleStore::removeLocal(std::size_t i)
 {
     assert(nGhost() == 0 && i < nLocal);
     const std::size_t last = nLocal - 1;
-    position[i] = position[last];
-    velocity[i] = velocity[last];
-    angularVelocity[i] = angularVelocity[last];
-    force[i] = force[last];
-    torque[i] = torque[last];
-    rollingTorque[i] = rollingTorque[last];
-    rollingLimit[i] = rollingLimit[last];
-    radius[i] = radius[last];
-    mass[i] = mass[last];
-    inertia[i] = inertia[last];
-    material[i] = material[last];
-    sizeClass[i] = sizeClass[last];
-    id[i] = id[last];
-    asleep[i] = asleep[last];
-    image[i] = image[last];
-    wallHistory[i] = wallHistory[last];
-    quietSteps[i] = quietSteps[last];
-
-    position.pop_back();
-    velocity.pop_back();
-    angularVelocity.pop_back();
-    force.pop_back();
-    torque.pop_back();
-    rollingTorque.pop_back();
-    rollingLimit.pop_back();
-    radius.pop_back();
-    mass.pop_back();
-    inertia.pop_back();
-    material.pop_back();
-    sizeClass.pop_back();
-    id.pop_back();
-    asleep.pop_back();
-    image.pop_back();
-    wallHistory.pop_back();
-    quietSteps.pop_back();
+    forEachArray
+    (
+        false,
+        [&](auto& values)
+        {
+            values[i] = values[last];
+            values.pop_back();
+        }
+    );
     --nLocal;
 }
 
@@ -100,41 +74,12 @@ void permute(std::vector<T>& values, const std::vector<int>& order)
 void ParticleStore::permuteLocal(const std::vector<int>& order)
 {
     assert(nGhost() == 0 && order.size() == nLocal);
-    permute(position, order);
-    permute(velocity, order);
-    permute(angularVelocity, order);
-    permute(force, order);
-    permute(torque, order);
-    permute(rollingTorque, order);
-    permute(rollingLimit, order);
-    permute(radius, order);
-    permute(mass, order);
-    permute(inertia, order);
-    permute(material, order);
-    permute(sizeClass, order);
-    permute(id, order);
-    permute(asleep, order);
-    permute(image, order);
-    permute(wallHistory, order);
-    permute(quietSteps, order);
+    forEachArray(false, [&](auto& values) { permute(values, order); });
 }
 
 void ParticleStore::clearGhosts()
 {
-    position.resize(nLocal);
-    velocity.resize(nLocal);
-    angularVelocity.resize(nLocal);
-    force.resize(nLocal);
-    torque.resize(nLocal);
-    rollingTorque.resize(nLocal);
-    rollingLimit.resize(nLocal);
-    radius.resize(nLocal);
-    mass.resize(nLocal);
-    inertia.resize(nLocal);
-    material.resize(nLocal);
-    sizeClass.resize(nLocal);
-    id.resize(nLocal);
-    asleep.resize(nLocal);
+    forEachArray(true, [&](auto& values) { values.resize(nLocal); });
     ghostOwner.clear();
     ghostTransform.clear();
 }
@@ -148,22 +93,23 @@ void ParticleStore::addGhost
     const Vec3& omega
 )
 {
-    position.push_back(x);
-    velocity.push_back(v);
-    angularVelocity.push_back(omega);
-    force.push_back(Vec3::Zero());
-    torque.push_back(Vec3::Zero());
-    rollingTorque.push_back(Vec3::Zero());
-    rollingLimit.push_back(0);
-    rollingTorque.push_back(Vec3::Zero());
-    rollingLimit.push_back(0);
-    radius.push_back(radius[owner]);
-    mass.push_back(mass[owner]);
-    inertia.push_back(inertia[owner]);
-    material.push_back(material[owner]);
-    sizeClass.push_back(sizeClass[owner]);
-    id.push_back(id[owner]);
-    asleep.push_back(asleep[owner]);
+    forEachArray
+    (
+        true,
+        [&](auto& values)
+        {
+            const auto ownerValue = values[owner];
+            values.push_back(ownerValue);
+        }
+    );
+    const std::size_t g = size() - 1;
+    position[g] = x;
+    velocity[g] = v;
+    angularVelocity[g] = omega;
+    force[g].setZero();
+    torque[g].setZero();
+    rollingTorque[g].setZero();
+    rollingLimit[g] = 0;
     ghostOwner.push_back(int(owner));
     ghostTransform.push_back(transform);
 }

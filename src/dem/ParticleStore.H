@@ -63,6 +63,20 @@ struct ParticleStore
 
     std::size_t nLocal = 0;
 
+    // Applies f(array) to the per-particle arrays: all of them, or with
+    // onlyWithGhosts those that hold ghosts as well as local particles.
+    template<class F>
+    void forEachArray(bool onlyWithGhosts, F&& f)
+    {
+        f(position); f(velocity); f(angularVelocity); f(force); f(torque);
+        f(rollingTorque); f(rollingLimit); f(radius); f(mass); f(inertia);
+        f(material); f(sizeClass); f(id); f(asleep);
+        if (!onlyWithGhosts)
+        {
+            f(image); f(wallHistory); f(quietSteps);
+        }
+    }
+
     std::size_t size() const { return position.size(); }
     std::size_t nGhost() const { return size() - nLocal; }
     bool isGhost(std::size_t i) const { return i >= nLocal; }

@@ -218,6 +218,15 @@ System::SpringKey System::springKey(int i, int j, bool& iIsA) const
     return {p.id[i], p.id[owner], c.x(), c.y(), c.z()};
 }
 
+Vec3 System::keyedSpring(std::size_t q, SpringKey& key) const
+{
+    bool iIsA;
+    key = springKey(pairI_[q], pairJ_[q], iIsA);
+    const int a = iIsA ? pairI_[q] : pairJ_[q];
+    const Vec3 spring = iIsA ? pairSpring_[q] : Vec3(-pairSpring_[q]);
+    return periodic_.rotationOfShift(particles_.image[a])*spring;
+}
+
 void System::saveSprings()
 {
     if (!listValid_)
@@ -231,12 +240,9 @@ void System::saveSprings()
         {
             continue;
         }
-        bool iIsA;
-        const SpringKey key = springKey(pairI_[p], pairJ_[p], iIsA);
-        const int a = iIsA ? pairI_[p] : pairJ_[p];
-        const Vec3 spring = iIsA ? pairSpring_[p] : Vec3(-pairSpring_[p]);
-        savedSprings_[key] =
-            periodic_.rotationOfShift(particles_.image[a])*spring;
+        SpringKey key;
+        const Vec3 spring = keyedSpring(p, key);
+        savedSprings_[key] = spring;
     }
     pairI_.clear();
     pairJ_.clear();
@@ -266,11 +272,11 @@ void System::rebuild()
         }
     }
 
-    sortByCell();
     const double rMax = maxRadius();
+    sortByCell(rMax);
     updateAxisCore(rMax);
     periodic_.makeGhosts(p, 2*rMax + skin_);
-    buildPairs();
+    buildPairs(rMax);
     buildNearWalls();
 
     // How far each particle may move before the list must be rebuilt: half
@@ -296,7 +302,7 @@ void System::rebuild()
     ++nRebuilds_;
 }
 
-void System::sortByCell()
+void System::sortByCell(double rMax)
 {
     // Particles near each other in space are put near each other in
     // memory, so the contact loop reads neighbours from the cache (the
@@ -313,7 +319,7 @@ void System::sortByCell()
     {
         return;     // buildPairs reports it
     }
-    const CellGrid grid(lower, upper, 2*maxRadius() + skin_);
+    const CellGrid grid(lower, upper, 2*rMax + skin_);
     std::vector<std::pair<std::size_t, int>> keyed(n);
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -329,7 +335,7 @@ void System::sortByCell()
     p.permuteLocal(order);
 }
 
-void System::buildPairs()
+void System::buildPairs(double rMax)
 {
     const ParticleStore& p = particles_;
     const std::size_t n = p.size();
@@ -353,13 +359,9 @@ void System::buildPairs()
           + std::to_string(time_) + " s (the step is unstable)"
         );
     }
-    const CellGrid grid(lower, upper, 2*maxRadius() + skin_);
+    const CellGrid grid(lower, upper, 2*rMax + skin_);
     const double cell = grid.cell;
     const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
-    auto cellIndex = [&](const Vec3& x, int& cx, int& cy, int& cz)
-    {
-        return grid.index(x, cx, cy, cz);
-    };
 
     const std::size_t nCells = grid.size();
     std::vector<int> cellStart(nCells + 1, 0);
@@ -367,7 +369,7 @@ void System::buildPairs()
     for (std::size_t i = 0; i < n; ++i)
     {
         int cx, cy, cz;
-        cellOf[i] = cellIndex(p.position[i], cx, cy, cz);
+        cellOf[i] = grid.index(p.position[i], cx, cy, cz);
         ++cellStart[cellOf[i] + 1];
     }
     for (std::size_t c = 0; c < nCells; ++c)
@@ -422,7 +424,6 @@ void System::buildPairs()
     // Clearance of an isolated particle: the smallest gap to another
     // particle. Centres outside the 27 cells around a particle are at least
     // a cell away.
-    const double rMax = maxRadius();
     clearance_.resize(p.nLocal);
     std::vector<char> seenNeighbour(p.nLocal, 0);
     for (std::size_t i = 0; i < p.nLocal; ++i)
@@ -448,7 +449,7 @@ void System::buildPairs()
             continue;
         }
         int cx, cy, cz;
-        cellIndex(p.position[i], cx, cy, cz);
+        grid.index(p.position[i], cx, cy, cz);
         const Vec3& xi = p.position[i];
         const double ri = p.radius[i] + skin_;
         for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, nz - 1); ++dz)
@@ -496,7 +497,7 @@ void System::buildPairs()
             continue;
         }
         int cx, cy, cz;
-        cellIndex(p.position[i], cx, cy, cz);
+        grid.index(p.position[i], cx, cy, cz);
         bool found = false;
         for (int shell = 2; shell <= maxShell && !found; ++shell)
         {
@@ -1024,17 +1025,9 @@ std::vector<System::PairSpring> System::pairSprings() const
         {
             continue;
         }
-        bool iIsA;
-        const SpringKey k = springKey(pairI_[q], pairJ_[q], iIsA);
-        const int a = iIsA ? pairI_[q] : pairJ_[q];
-        const Vec3 spring = iIsA ? pairSpring_[q] : Vec3(-pairSpring_[q]);
-        springs.push_back
-        (
-            {
-                k.a, k.b, ImageShift(k.cx, k.cy, k.cz),
-                periodic_.rotationOfShift(particles_.image[a])*spring
-            }
-        );
+        SpringKey k;
+        const Vec3 spring = keyedSpring(q, k);
+        springs.push_back({k.a, k.b, ImageShift(k.cx, k.cy, k.cz), spring});
     }
     return springs;
 }

@@ -232,9 +232,9 @@ private:
     }
     bool needsRebuild() const;
     void rebuild();
-    void sortByCell();
+    void sortByCell(double rMax);
     void saveSprings();
-    void buildPairs();
+    void buildPairs(double rMax);
     void buildNearWalls();
     void computeForces();
     void pairForces();
@@ -245,6 +245,10 @@ private:
 
     // Key of pair p and whether its pairI_ particle is the key's A side.
     SpringKey springKey(int i, int j, bool& iIsA) const;
+
+    // The spring of list entry q as stored under its key: of A relative to
+    // B, in A's unwrapped frame.
+    Vec3 keyedSpring(std::size_t q, SpringKey& key) const;
 };
 
 } // namespace dem

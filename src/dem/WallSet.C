@@ -76,6 +76,23 @@ double WallSet::gap(int wall, const Vec3& centre, double radius) const
     return 0;
 }
 
+bool WallSet::overlaps(int wall, const Vec3& centre, double radius) const
+{
+    // gap() is exact for analytic walls and a lower bound (the bounding
+    // box) for meshes: where it says "maybe", ask for the touches.
+    if (gap(wall, centre, radius) >= 0)
+    {
+        return false;
+    }
+    if (entries_[wall].kind != Kind::mesh)
+    {
+        return true;
+    }
+    std::vector<WallTouch> touches;
+    findTouches(wall, centre, radius, touches);
+    return !touches.empty();
+}
+
 void WallSet::findTouches
 (
     int wall,

@@ -52,6 +52,9 @@ public:
     // Resizes cylinder wall `wall` (the periodic axis core).
     void setCylinderRadius(int wall, double radius);
 
+    // Whether the sphere overlaps the wall (exact for every kind).
+    bool overlaps(int wall, const Vec3& centre, double radius) const;
+
     void findTouches
     (
         int wall,
