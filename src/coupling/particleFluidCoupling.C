@@ -5,6 +5,7 @@
 #include "cyclicPolyPatch.H"
 #include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
+#include "cellLocation.H"
 
 namespace Foam
 {
@@ -224,7 +225,7 @@ void particleFluidCoupling::locate(const dem::System& dem)
         const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
         const auto last = lastCell_.find(p.id[i]);
         const label seed = last == lastCell_.end() ? -1 : last->second;
-        const label celli = search_.findCell(toVector(x), seed);
+        const label celli = findCellFrom(search_, toVector(x), seed);
         if (celli < 0)
         {
             ++nOutside_;
@@ -258,7 +259,7 @@ void particleFluidCoupling::locate(const dem::System& dem)
                 (
                     p.position[i] + p.radius[i]*s, satelliteRotation
                 );
-                label cells = search_.findCell(toVector(xs), celli);
+                label cells = findCellFrom(search_, toVector(xs), celli);
                 if (cells < 0)
                 {
                     cells = celli;

@@ -127,7 +127,7 @@ dem::InsertionRegion readRegion(const dictionary& d)
 } // namespace
 
 
-demCase::demCase(const Time& runTime)
+demCase::demCase(const Time& runTime, const polyMesh* mesh)
 :
     runTime_(runTime),
     properties_
@@ -146,13 +146,17 @@ demCase::demCase(const Time& runTime)
     contactTime_(0),
     impactSpeed_(0),
     wallClockStart_(std::chrono::steady_clock::now()),
-    simTimeStart_(runTime.value()),
-    stepsStart_(0)
+    lastReport_{0, runTime.value(), 0, 0}
 {
+    if (mesh)
+    {
+        cloud_.reset(new demCloud(*mesh, "particles"));
+    }
     read();
     restart();
-    stepsStart_ = simulation_->system().stepCount();
-    rebuildsStart_ = simulation_->system().nRebuilds();
+    lastReport_.time = simulation_->system().time();
+    lastReport_.steps = simulation_->system().stepCount();
+    lastReport_.rebuilds = simulation_->system().nRebuilds();
 }
 
 
@@ -625,6 +629,15 @@ void demCase::write() const
         dem::writeParticlesVtp(dir/"particles.vtp", simulation_->system().particles());
         updatePvd();
     }
+    if (cloud_)
+    {
+        const label outside = cloud_->write(simulation_->system());
+        if (outside > 0)
+        {
+            Info<< "DEM: " << outside << " particles outside the mesh are"
+                << " not in the cloud " << cloud_->name() << endl;
+        }
+    }
 }
 
 
@@ -647,15 +660,21 @@ void demCase::report(Ostream& os) const
 {
     const dem::System& system = simulation_->system();
     const dem::MassLedger ledger = simulation_->ledger();
+    // Rates over the interval since the last report: the cost per step
+    // grows while a charge piles up, so the run's mean would promise too
+    // early an end.
     const double wall = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - wallClockStart_
     ).count();
-    const long steps = system.stepCount() - stepsStart_;
-    const double stepsPerSecond = wall > 0 ? steps/wall : 0;
-    const double simulated = system.time() - simTimeStart_;
-    const double left = runTime_.endTime().value() - system.time();
-    const double eta = simulated > 0 ? wall*left/simulated : 0;
+    const double wallInterval = wall - lastReport_.wall;
+    const long steps = system.stepCount() - lastReport_.steps;
+    const double stepsPerSecond = wallInterval > 0 ? steps/wallInterval : 0;
+    const double simulated = system.time() - lastReport_.time;
+    const double left = max(runTime_.endTime().value() - system.time(), 0.0);
+    const double eta = simulated > 0 ? wallInterval*left/simulated : 0;
+    const long rebuilds = system.nRebuilds() - lastReport_.rebuilds;
+    lastReport_ = {wall, system.time(), system.stepCount(), system.nRebuilds()};
     const double dt = system.timeStep();
 
     std::ostringstream line;
@@ -664,7 +683,6 @@ void demCase::report(Ostream& os) const
         << system.particles().nLocal << " (" << system.nAsleep()
         << " asleep), " << stepsPerSecond
         << " steps/s";
-    const long rebuilds = system.nRebuilds() - rebuildsStart_;
     if (rebuilds > 0)
     {
         line<< " (" << double(steps)/rebuilds << " per list build)";
@@ -696,8 +714,32 @@ void demCase::report(Ostream& os) const
     }
 }
 
+autoPtr<polyMesh> readMeshIfPresent(const Time& runTime)
+{
+    if (!isDir(runTime.constantPath()/polyMesh::meshSubDir))
+    {
+        return nullptr;
+    }
+    Info<< "Mesh " << runTime.constantPath()/polyMesh::meshSubDir
+        << " read for the particle cloud" << nl << endl;
+    return autoPtr<polyMesh>::New
+    (
+        IOobject(polyMesh::defaultRegion, runTime.timeName(), runTime)
+    );
+}
+
+
 void demCase::runAlone(Time& runTime)
 {
+    Info<< "DEM: time step " << timeStep() << " s, "
+        << label(std::round(runTime.deltaTValue()/timeStep()))
+        << " steps per time step " << runTime.deltaTValue() << " s"
+        << nl << endl;
+    if (runTime.value() == runTime.startTime().value())
+    {
+        report(Info);
+    }
+
     const scalar reportSeconds = 10;
     scalar lastReport = runTime.elapsedClockTime();
     while (runTime.run())

@@ -5,8 +5,9 @@ Description
     The DEM of a case folder, read the OpenFOAM way: constant/demProperties
     describes materials, size classes, walls, periodicity, insertion, sinks
     and the domain; results go into the time folders (demState for exact
-    restarts, particles.vtp for ParaView) with particles.pvd at the case
-    root listing them. Used by burdenDemFoam (DEM only) and, with the gas,
+    restarts, particles.vtp for ParaView, and, given the case's mesh, the
+    OpenFOAM cloud lagrangian/particles for paraFoam and foamToVTK) with
+    particles.pvd at the case root listing the .vtp series. Used by burdenDemFoam (DEM only) and, with the gas,
     by the coupled solver: both advance it with evolveTo() between their
     own time steps.
 
@@ -23,6 +24,7 @@ Description
 #include "IOdictionary.H"
 
 #include "Simulation.H"
+#include "demCloud.H"
 
 #include <chrono>
 #include <memory>
@@ -38,15 +40,15 @@ class demCase
     std::unique_ptr<dem::Simulation> simulation_;
     std::vector<dem::SizeClass> sizeClasses_;
     bool writeVtk_;
+    std::unique_ptr<demCloud> cloud_;
 
     // Log and progress
     double rayleighTime_;
     double contactTime_;
     double impactSpeed_;
     std::chrono::steady_clock::time_point wallClockStart_;
-    double simTimeStart_;
-    long stepsStart_;
-    long rebuildsStart_ = 0;
+    struct ReportPoint { double wall, time; long steps, rebuilds; };
+    mutable ReportPoint lastReport_;     // rates are over the last interval
 
     void read();
     void setTimeStep();
@@ -55,7 +57,9 @@ class demCase
 
 public:
 
-    explicit demCase(const Time& runTime);
+    //- The DEM of runTime's case; with a mesh, particles are also written
+    //  as the OpenFOAM cloud `particles` at each write.
+    explicit demCase(const Time& runTime, const polyMesh* mesh = nullptr);
 
     //- The DEM step, chosen to divide the caller's time step exactly.
     double timeStep() const;
@@ -63,20 +67,27 @@ public:
     //- Advances the DEM to time t (a whole number of DEM steps).
     void evolveTo(double t);
 
-    //- Writes demState and particles into the current time folder.
+    //- Writes demState and particles (.vtp, and the cloud given a mesh)
+    //  into the current time folder.
     void write() const;
 
     //- One log line: simulated time, particles, steps/s, dt as % of the
-    //  Rayleigh and contact times, kinetic energy, ledger, time left.
+    //  Rayleigh and contact times, kinetic energy, ledger, time left (the
+    //  rates over the interval since the previous line).
     void report(Ostream& os) const;
 
     //- Runs the DEM alone (no gas) to runTime's end: written at each write
-    //  time, reported then and at least every 10 s of wall time.
+    //  time, reported at the start, then and at least every 10 s of wall
+    //  time.
     void runAlone(Time& runTime);
 
     const dem::Simulation& simulation() const { return *simulation_; }
     dem::Simulation& simulation() { return *simulation_; }
 };
+
+//- The case's mesh (constant/polyMesh) if it has one, else null. A DEM-only
+//  run needs it only to write the particles as an OpenFOAM cloud.
+autoPtr<polyMesh> readMeshIfPresent(const Time& runTime);
 
 } // End namespace Foam
 

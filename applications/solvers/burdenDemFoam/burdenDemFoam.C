@@ -10,8 +10,10 @@ Description
     gives startTime/endTime, writeInterval and deltaT, the interval at
     which the DEM reports (the DEM step divides it exactly). Each written
     time holds demState (exact restart) and particles.vtp; particles.pvd at
-    the case root opens the series in ParaView. startFrom latestTime
-    continues a stopped run from its last written time.
+    the case root opens the series in ParaView. With a mesh in
+    constant/polyMesh, each written time also holds the particles as the
+    OpenFOAM cloud lagrangian/particles (paraFoam, foamToVTK). startFrom
+    latestTime continues a stopped run from its last written time.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,16 +34,8 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
-    demCase dem(runTime);
-    Info<< "DEM: time step " << dem.timeStep() << " s, "
-        << label(std::round(runTime.deltaTValue()/dem.timeStep()))
-        << " steps per report interval " << runTime.deltaTValue() << " s"
-        << nl << endl;
-    if (runTime.timeIndex() == 0 && runTime.value() == runTime.startTime().value())
-    {
-        dem.report(Info);
-    }
-
+    const autoPtr<polyMesh> mesh = readMeshIfPresent(runTime);
+    demCase dem(runTime, mesh.get());
     dem.runAlone(runTime);
 
     Info<< "End" << nl << endl;

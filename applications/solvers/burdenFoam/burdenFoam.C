@@ -7,7 +7,7 @@ Description
     void fraction field, and the in-tree DEM (constant/demProperties,
     src/demFoam/demCase.H) advanced in sub-steps within each CFD step.
     With `gas false;` in constant/couplingProperties it runs the DEM only
-    (no mesh, no gas solve, no voidage mapping), like burdenDemFoam.
+    (no gas solve, no voidage mapping), like burdenDemFoam.
 
     Equations (eps void fraction, U interstitial gas velocity, p kinematic
     pressure = pressure/rho including the hydrostatic part, nu kinematic
@@ -184,21 +184,12 @@ int main(int argc, char *argv[])
     );
     const bool gas = couplingProperties.get<bool>("gas");
 
-    demCase dem(runTime);
-    const label nSubSteps =
-        label(std::round(runTime.deltaTValue()/dem.timeStep()));
-    Info<< "DEM: time step " << dem.timeStep() << " s, " << nSubSteps
-        << " sub-steps per CFD step " << runTime.deltaTValue() << " s"
-        << nl << endl;
-    if (runTime.value() == runTime.startTime().value())
-    {
-        dem.report(Info);
-    }
-
     if (!gas)
     {
         Info<< "Gas off: DEM only (no gas solve, no voidage mapping)" << nl
             << endl;
+        const autoPtr<polyMesh> mesh = readMeshIfPresent(runTime);
+        demCase dem(runTime, mesh.get());
         dem.runAlone(runTime);
         Info<< "End" << nl << endl;
         return 0;
@@ -209,6 +200,18 @@ int main(int argc, char *argv[])
     sigFpe::unset();
 
     #include "createMesh.H"
+
+    demCase dem(runTime, &mesh);
+    const label nSubSteps =
+        label(std::round(runTime.deltaTValue()/dem.timeStep()));
+    Info<< "DEM: time step " << dem.timeStep() << " s, " << nSubSteps
+        << " sub-steps per CFD step " << runTime.deltaTValue() << " s"
+        << nl << endl;
+    if (runTime.value() == runTime.startTime().value())
+    {
+        dem.report(Info);
+    }
+
     #include "createFields.H"
 
     // Explicit particle forces: refuse a CFD step that makes them diverge

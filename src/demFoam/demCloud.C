@@ -1,0 +1,81 @@
+#include "demCloud.H"
+
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "cellLocation.H"
+
+namespace Foam
+{
+
+namespace
+{
+    vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
+}
+
+
+demCloud::demCloud(const polyMesh& mesh, const word& cloudName)
+:
+    mesh_(mesh),
+    cloudName_(cloudName),
+    search_(mesh)
+{}
+
+
+label demCloud::write(const dem::System& system) const
+{
+    const dem::ParticleStore& p = system.particles();
+    const dem::PeriodicBoundary& periodic = system.periodic();
+    const std::size_t n = p.nLocal;
+
+    passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
+    DynamicList<scalar> d(n);
+    DynamicList<vector> U(n), omega(n);
+    DynamicList<label> sizeClass(n), material(n);
+
+    std::unordered_map<dem::Label, label> cellNow;
+    cellNow.reserve(n);
+    label outside = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Eigen::Matrix3d rotation;
+        const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
+        const auto last = lastCell_.find(p.id[i]);
+        const label seed = last == lastCell_.end() ? -1 : last->second;
+        const label celli = findCellFrom(search_, toVector(x), seed);
+        if (celli < 0)
+        {
+            ++outside;
+            continue;
+        }
+        cellNow[p.id[i]] = celli;
+
+        passiveParticle* particle =
+            new passiveParticle(mesh_, toVector(x), celli);
+        particle->origProc() = Pstream::myProcNo();
+        particle->origId() = label(p.id[i]);
+        cloud.addParticle(particle);
+
+        d.append(2*p.radius[i]);
+        U.append(toVector(rotation*p.velocity[i]));
+        omega.append(toVector(rotation*p.angularVelocity[i]));
+        sizeClass.append(p.sizeClass[i]);
+        material.append(p.material[i]);
+    }
+    lastCell_.swap(cellNow);
+
+    cloud.write();
+    const auto writeField = [&cloud](const word& name, const auto& values)
+    {
+        using Type = typename std::decay_t<decltype(values)>::value_type;
+        IOField<Type> field(cloud.fieldIOobject(name, IOobject::NO_READ), values);
+        field.write();
+    };
+    writeField("d", d);
+    writeField("U", U);
+    writeField("omega", omega);
+    writeField("sizeClass", sizeClass);
+    writeField("material", material);
+    return outside;
+}
+
+} // End namespace Foam
