@@ -254,7 +254,11 @@ double PeriodicBoundary::distanceToBoundary(const Vec3& x) const
     return std::numeric_limits<double>::max();
 }
 
-void PeriodicBoundary::makeGhosts(ParticleStore& p, double margin) const
+void PeriodicBoundary::makeGhosts
+(
+    ParticleStore& p,
+    const std::vector<double>& margin
+) const
 {
     p.clearGhosts();
     if (kind_ == Kind::none)
@@ -264,16 +268,16 @@ void PeriodicBoundary::makeGhosts(ParticleStore& p, double margin) const
     const std::size_t nLocal = p.nLocal;
     for (std::size_t i = 0; i < nLocal; ++i)
     {
-        // An image of a particle deeper than `margin` inside the domain
-        // lies in another copy of the domain, farther than `margin` away.
-        if (distanceToBoundary(p.position[i]) >= margin)
+        // An image of a particle deeper than its margin inside the domain
+        // lies in another copy of the domain, farther than that away.
+        if (distanceToBoundary(p.position[i]) >= margin[i])
         {
             continue;
         }
         for (int k = 0; k < nTransforms(); ++k)
         {
             const Vec3 x = transformPoint(k, p.position[i]);
-            if (distanceToDomain(x) < margin)
+            if (distanceToDomain(x) < margin[i])
             {
                 p.addGhost
                 (

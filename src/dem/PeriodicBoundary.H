@@ -98,9 +98,9 @@ public:
     // Distance from a point inside the domain to its periodic boundary.
     double distanceToBoundary(const Vec3& x) const;
 
-    // Adds ghost images of every local particle whose image lies within
-    // `margin` of the fundamental domain. Drops old ghosts first.
-    void makeGhosts(ParticleStore& p, double margin) const;
+    // Adds ghost images of every local particle i whose image lies within
+    // margin[i] of the fundamental domain. Drops old ghosts first.
+    void makeGhosts(ParticleStore& p, const std::vector<double>& margin) const;
 
     // Copies owners' state onto their ghosts (after a step, without
     // rebuilding the ghost set).

@@ -340,8 +340,17 @@ void System::rebuild()
         nextSortStep_ = stepCount_ + sortIntervalSteps;
     }
     updateAxisCore(rMax);
-    periodic_.makeGhosts(p, contactRange_);
     chooseReach();
+    // A ghost is needed wherever its owner can touch a particle across a
+    // periodic face before the next rebuild: within ri + rj + ai + aj of the
+    // domain, at most 2 rMax + 2 ai when pairs are listed from the side of
+    // the larger reach (buildPairs).
+    ghostMargin_.resize(p.nLocal);
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        ghostMargin_[i] = 2*rMax + 2*reach_[i];
+    }
+    periodic_.makeGhosts(p, ghostMargin_);
     buildPairs(rMax);
     buildNearWalls();
 
@@ -366,12 +375,11 @@ void System::chooseReach()
 {
     // System.H: a particle moving faster than skin/(2 reachHorizon) may
     // move |v| reachHorizon + skin/2 before the next rebuild, at most one
-    // cell, and only while it stays clear of the periodic ghosts.
+    // cell.
     const ParticleStore& p = particles_;
     const double halfSkin = 0.5*skin_;
     const double horizon = reachHorizonSteps_*timeStep_;
     const double cell = contactRange_;
-    const bool periodic = periodic_.kind() != PeriodicBoundary::Kind::none;
     reach_.assign(p.nLocal, halfSkin);
     nReaching_ = 0;
     for (std::size_t i = 0; i < p.nLocal; ++i)
@@ -381,16 +389,8 @@ void System::chooseReach()
         {
             continue;
         }
-        double a = std::min(halfSkin + flight, cell);
-        if (periodic)
-        {
-            a = std::min(a, periodic_.distanceToBoundary(p.position[i]) - cell);
-        }
-        if (a > halfSkin)
-        {
-            reach_[i] = a;
-            ++nReaching_;
-        }
+        reach_[i] = std::min(halfSkin + flight, cell);
+        ++nReaching_;
     }
 }
 
@@ -517,14 +517,17 @@ void System::buildPairs(double rMax)
         return false;
     };
 
-    const double halfSkin = 0.5*skin_;
-    auto reaching = [&](int j)
+    // A ghost reaches as far as its owner (it moves with it).
+    auto reachOf = [&](int j)
     {
-        return !p.isGhost(j) && reach_[j] > halfSkin;
+        return reach_[p.isGhost(j) ? p.ghostOwner[j - p.nLocal] : j];
     };
+    const double halfSkin = 0.5*skin_;
+    auto reaching = [&](int j) { return reachOf(j) > halfSkin; };
 
     // Pairs of two particles at the base reach (the skin between them):
-    // the 27 cells around each.
+    // the 27 cells around each. Pairs with a reaching particle or ghost are
+    // listed by the loops below.
     // Contacts between two sleeping particles are dormant (System.H): not
     // listed. A sleeping particle deeper than the ghost margin inside the
     // domain has no ghost within reach, so all its listed pairs (with awake
@@ -589,10 +592,10 @@ void System::buildPairs(double rMax)
         }
     }
 
-    // Pairs of a reaching particle with partners of no larger reach (the
-    // others list it): it searches the cells within ri + rMax + 2 ai.
-    // Reaching particles keep clear of the periodic ghosts (chooseReach),
-    // so all their partners are local.
+    // Pairs of a reaching particle with local partners of no larger reach
+    // (the others list it): it searches the cells within ri + rMax + 2 ai.
+    // Its pairs across a periodic face are listed by its ghosts (next
+    // loop), whose margin covers its reach (rebuild).
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
         if (!reaching(i))
@@ -628,6 +631,62 @@ void System::buildPairs(double rMax)
                     pairI_.push_back(int(i));
                     pairJ_.push_back(j);
                     pairReaction_.push_back(1);
+                    pairSpring_.push_back(Vec3::Zero());
+                }
+            }
+        }
+    }
+
+    // Pairs across a periodic face with a reaching particle: from the ghost
+    // of the one of larger reach (ties: smaller index) with the local
+    // partner, as (local, ghost) like every ghost pair. The mirror pair
+    // (the partner's ghost with the local particle) is then not listed.
+    for (std::size_t g = p.nLocal; g < p.size(); ++g)
+    {
+        const int owner = p.ghostOwner[g - p.nLocal];
+        if (!reaching(owner))
+        {
+            continue;
+        }
+        const Vec3& xg = p.position[g];
+        const double rg = p.radius[g] + reach_[owner];
+        const int shells = int(std::ceil((rg + rMax + reach_[owner])/cell));
+        int cx, cy, cz;
+        grid.index(xg, cx, cy, cz);
+        for (int dz = std::max(cz - shells, 0); dz <= std::min(cz + shells, nz - 1); ++dz)
+        for (int dy = std::max(cy - shells, 0); dy <= std::min(cy + shells, ny - 1); ++dy)
+        for (int dx = std::max(cx - shells, 0); dx <= std::min(cx + shells, nx - 1); ++dx)
+        {
+            const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
+            for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+            {
+                const int j = sorted[s];
+                char reaction = 1;
+                if (p.isGhost(j))
+                {
+                    continue;
+                }
+                if (j == owner)
+                {
+                    if (!listGhostPair(j, int(g), reaction))
+                    {
+                        continue;
+                    }
+                }
+                else if
+                (
+                    reach_[j] > reach_[owner]
+                 || (reach_[j] == reach_[owner] && j < owner)
+                )
+                {
+                    continue;
+                }
+                const double reach = rg + p.radius[j] + reach_[j];
+                if ((p.position[j] - xg).squaredNorm() < reach*reach)
+                {
+                    pairI_.push_back(j);
+                    pairJ_.push_back(int(g));
+                    pairReaction_.push_back(reaction);
                     pairSpring_.push_back(Vec3::Zero());
                 }
             }
@@ -1119,19 +1178,35 @@ std::size_t System::nContacts() const
     return n;
 }
 
-std::vector<std::pair<Label, Label>> System::listedPairIds() const
+std::vector<System::ListedPair> System::listedPairs() const
 {
     const ParticleStore& p = particles_;
-    std::vector<std::pair<Label, Label>> ids;
-    ids.reserve(pairI_.size());
+    std::vector<ListedPair> pairs;
+    pairs.reserve(pairI_.size());
     for (std::size_t q = 0; q < pairI_.size(); ++q)
     {
-        const int j = pairJ_[q];
-        const Label a = p.id[pairI_[q]];
-        const Label b = p.id[p.isGhost(j) ? p.ghostOwner[j - p.nLocal] : j];
-        ids.emplace_back(std::min(a, b), std::max(a, b));
+        const int i = pairI_[q], j = pairJ_[q];
+        ImageShift shift = ImageShift::Zero();
+        Label other = p.id[j];
+        if (p.isGhost(j))
+        {
+            other = p.id[p.ghostOwner[j - p.nLocal]];
+            shift = periodic_.shift(p.ghostTransform[j - p.nLocal]);
+        }
+        if (other < p.id[i])
+        {
+            shift = periodic_.normalised(-shift);
+        }
+        pairs.push_back
+        (
+            {
+                std::min(p.id[i], other), std::max(p.id[i], other),
+                {{shift.x(), shift.y(), shift.z()}}
+            }
+        );
     }
-    return ids;
+    std::sort(pairs.begin(), pairs.end());
+    return pairs;
 }
 
 double System::elasticEnergy() const

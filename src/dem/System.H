@@ -45,9 +45,9 @@
 // searches as many cells as that needs. A falling stream, or a particle
 // thrown off the bed, then forces a rebuild about every reachHorizonSteps
 // steps rather than every skin/(2 |v| dt) steps (SPEC §7), at the price of
-// a few more listed pairs for the few fast particles. Such particles keep
-// at least their reach plus a cell away from the periodic faces, so they
-// never need a ghost.
+// a few more listed pairs for the few fast particles. Their ghosts are made
+// within 2 rMax + 2 ai of a periodic face, so a fast particle crossing the
+// face meets the particles beyond it through its ghost.
 //
 // Near the axis of a rotational periodic sector a sphere would overlap its
 // own images in the neighbouring sectors (below rho = R/sin(theta/2)), which
@@ -63,6 +63,8 @@
 #include "SpringTable.H"
 #include "WallSet.H"
 
+#include <array>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -147,9 +149,28 @@ public:
     std::size_t nReaching() const { return nReaching_; }
     std::size_t nPairs() const { return pairI_.size(); }
     std::size_t nContacts() const;
-    // Ids (smaller first) of the pairs in the neighbour list, a ghost
-    // counted as its owner.
-    std::vector<std::pair<Label, Label>> listedPairIds() const;
+    // The pairs in the neighbour list: ids (smaller first) and the
+    // periodic image of the second relative to the first (zero for a pair
+    // of two local particles), sorted. A pair near the axis of a sector may
+    // be listed with two images.
+    struct ListedPair
+    {
+        Label a, b;
+        std::array<int, 3> image;
+        bool operator<(const ListedPair& o) const
+        {
+            return std::tie(a, b, image) < std::tie(o.a, o.b, o.image);
+        }
+        bool operator==(const ListedPair& o) const
+        {
+            return a == o.a && b == o.b && image == o.image;
+        }
+    };
+    std::vector<ListedPair> listedPairs() const;
+    // Whether the list holds every pair within reach now (after a step in
+    // which a particle woke near a periodic face it does not until the
+    // next step rebuilds it, before any force is computed).
+    bool listIsCurrent() const { return !needsRebuild(); }
     // Elastic energy stored in the normal springs, sum of 2/5 kn dn^(5/2).
     double elasticEnergy() const;
     // Gravitational potential energy -m g.x of the local particles.
@@ -223,6 +244,7 @@ private:
     std::vector<double> reach_;
     std::size_t nReaching_ = 0;
     std::vector<double> allowedMove2_;  // reach_ squared
+    std::vector<double> ghostMargin_;   // 2 rMax + 2 reach_
     bool listValid_ = false;
     bool forcesValid_ = false;
     long nRebuilds_ = 0;

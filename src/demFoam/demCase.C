@@ -693,8 +693,15 @@ void demCase::report(Ostream& os) const
         << ledger.initialCount << " + " << ledger.insertedCount << " = "
         << ledger.presentCount << " + " << ledger.removedCount
         << (ledger.countImbalance() == 0 ? " ok" : " LOST")
-        << " (mass in " << ledger.insertedMass << " kg), left "
-        << eta << " s";
+        << " (mass in " << ledger.insertedMass << " kg), left ";
+    if (simulated > 0)
+    {
+        line<< eta << " s";
+    }
+    else
+    {
+        line<< "(not yet known)";
+    }
     long deferred = 0;
     for (const dem::Inserter& inserter : simulation_->inserters())
     {

@@ -75,6 +75,60 @@ System seamCollision(double phiMeet, double skinFactor, double rolling)
     return system;
 }
 
+// Every touching pair, over all periodic images, with at least one awake
+// particle, against the neighbour list: counts of live contacts, those not
+// listed, listed pairs that appear twice, and live contacts across a face
+// with a particle of id >= `watchedIds`.
+struct ListCheck
+{
+    std::size_t live = 0, missing = 0, duplicated = 0, acrossFaces = 0;
+};
+
+void checkListedContacts(const System& system, Label watchedIds, ListCheck& c)
+{
+    const ParticleStore& ps = system.particles();
+    const PeriodicBoundary& periodic = system.periodic();
+    std::vector<System::ListedPair> listed = system.listedPairs();
+    c.duplicated += listed.size()
+      - (std::unique(listed.begin(), listed.end()) - listed.begin());
+    listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
+    for (std::size_t i = 0; i < ps.nLocal; ++i)
+    {
+        for (std::size_t j = 0; j < ps.nLocal; ++j)
+        {
+            if (ps.id[j] < ps.id[i] || (ps.asleep[i] && ps.asleep[j]))
+            {
+                continue;   // each pair once, smaller id first
+            }
+            const double reach = ps.radius[i] + ps.radius[j];
+            for (int k = -1; k < periodic.nTransforms(); ++k)
+            {
+                if (j == i)
+                {
+                    continue;   // own images never touch here
+                }
+                const Vec3 xj = k < 0
+                  ? ps.position[j] : periodic.transformPoint(k, ps.position[j]);
+                if ((ps.position[i] - xj).squaredNorm() >= reach*reach)
+                {
+                    continue;
+                }
+                ++c.live;
+                c.acrossFaces += k >= 0
+                  && (ps.id[i] >= watchedIds || ps.id[j] >= watchedIds);
+                const ImageShift s =
+                    k < 0 ? ImageShift::Zero() : periodic.shift(k);
+                const System::ListedPair key
+                {
+                    ps.id[i], ps.id[j], {{s.x(), s.y(), s.z()}}
+                };
+                c.missing +=
+                    !std::binary_search(listed.begin(), listed.end(), key);
+            }
+        }
+    }
+}
+
 } // namespace
 
 TEST(RotationalPeriodic, crossingKeepsSpeedSpinAndAngularMomentum)
@@ -374,4 +428,148 @@ TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
     }
     EXPECT_NEAR(nearLow, middle, 0.2*middle);
     EXPECT_NEAR(nearHigh, middle, 0.2*middle);
+}
+
+TEST(RotationalPeriodic, everyLiveContactListedOnceWhileFastSpheresCrossTheSeam)
+{
+    // Fast particles reach ahead in the neighbour list (System.H) also
+    // next to the cyclic faces, meeting the particles beyond a face through
+    // their ghosts. Checked against all pairs over all images: a shower of
+    // fast spheres falls along both faces of the sector, crossing them as
+    // it falls, onto a sleeping bed; every touching pair with an awake
+    // particle is listed, and none twice.
+    const Material p = test::dri(), w = test::steel();
+    WallSet walls = test::floorOnly(1);
+    walls.addCylinder
+    (
+        {Vec3::Zero(), Vec3::UnitZ(), 0.08, -0.01, 1.0, true}, 1, "wall"
+    );
+    System system
+    (
+        test::particleAndWall(p, w), std::move(walls), sector(),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
+    );
+    SleepSettings sleep;
+    sleep.enabled = true;
+    sleep.speed = 1e-3;
+    sleep.steps = 500;
+    sleep.wakeSpeed = 1e-2;
+    system.setSleep(sleep);
+    InsertionRegion region;
+    region.lower = Vec3(0, 0, 0.01);
+    region.upper = Vec3(0.08, 0.057, 0.05);
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region,
+        std::vector<SizeClass>{{"d5", 0.005, 0.5, 0}, {"d11", 0.011, 0.5, 0}},
+        0.3/0.2, 0.0, 0.2, Vec3::Zero(), 3
+    );
+    Simulation sim
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
+    );
+    while (sim.system().time() < 1.0)
+    {
+        sim.step();
+    }
+    ASSERT_GT(sim.system().nAsleep(), 0.5*sim.system().particles().nLocal);
+
+    // Spheres falling at 3-5 m/s within a few mm of either face, moving
+    // across it.
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const double sectorAngle = 2*M_PI/nSectors;
+    for (int k = 0; k < 24; ++k)
+    {
+        const double rho = 0.02 + 0.05*unit(random);
+        const bool low = k % 2 == 0;
+        const double phi = low ? 0.004/rho : sectorAngle - 0.004/rho;
+        const Vec3 across = (low ? -1.0 : 1.0)*0.3*tangential(phi);
+        sim.system().addParticle
+        (
+            300000 + k, atAzimuth(rho, phi, 0.06 + 0.012*k),
+            across + Vec3(0, 0, -3 - 2*unit(random)), Vec3::Zero(),
+            k % 3 == 0 ? 0.0055 : 0.0025, 0, k % 3 == 0 ? 1 : 0
+        );
+    }
+
+    std::size_t checks = 0, mostReaching = 0;
+    ListCheck list;
+    const long rebuildsBefore = sim.system().nRebuilds();
+    const long steps = 4000;
+    for (long step = 0; step < steps; ++step)
+    {
+        sim.step();
+        mostReaching = std::max(mostReaching, sim.system().nReaching());
+        if (step % 20 == 0 && sim.system().listIsCurrent())
+        {
+            ++checks;
+            checkListedContacts(sim.system(), 300000, list);
+        }
+    }
+    const double stepsPerRebuild =
+        double(steps)/(sim.system().nRebuilds() - rebuildsBefore);
+    std::cout << "    " << checks << " checks, " << list.live
+              << " live contacts seen, " << list.acrossFaces
+              << " of a shower sphere across a face, up to " << mostReaching
+              << " reaching, " << stepsPerRebuild << " steps per rebuild\n";
+    EXPECT_GE(mostReaching, 10u) << "fast spheres reached ahead";
+    EXPECT_GT(list.acrossFaces, 20u) << "the shower touched particles across a face";
+    EXPECT_EQ(list.missing, 0u);
+    EXPECT_EQ(list.duplicated, 0u);
+}
+
+TEST(TranslationalPeriodic, everyLiveContactListedOnceWhileFastSpheresPourAcrossTheFaces)
+{
+    // The same check in a narrow column periodic in x and y (8 diameters
+    // wide, as the fluidisation test): 3 mm spheres poured at 3 m/s onto
+    // the floor reach ahead in the list and cross the periodic faces.
+    const Material p = test::dri(), w = test::steel();
+    const double width = 0.024;
+    System system
+    (
+        test::particleAndWall(p, w), test::floorOnly(1),
+        PeriodicBoundary::translational
+        (
+            Vec3::Zero(), Vec3(width, width, 1), {{true, true, false}}
+        ),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0015), 0.00075
+    );
+    InsertionRegion region;
+    region.lower = Vec3(0, 0, 0.03);
+    region.upper = Vec3(width, width, 0.06);
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region,
+        std::vector<SizeClass>{{"d3", 0.003, 1.0, 0}},
+        0.05/0.15, 0.0, 0.15, Vec3(0.5, 0.3, -3), 9
+    );
+    Simulation sim
+    (
+        std::move(system), std::move(inserters), {}, Vec3(-1, -1, -1),
+        Vec3(1, 1, 1)
+    );
+    std::size_t checks = 0, mostReaching = 0;
+    ListCheck list;
+    while (sim.system().time() < 0.2)
+    {
+        sim.step();
+        mostReaching = std::max(mostReaching, sim.system().nReaching());
+        if (sim.system().stepCount() % 20 == 0 && sim.system().listIsCurrent())
+        {
+            ++checks;
+            checkListedContacts(sim.system(), 0, list);
+        }
+    }
+    std::cout << "    " << checks << " checks, " << list.live
+              << " live contacts seen, " << list.acrossFaces
+              << " across a face, up to " << mostReaching << " reaching, "
+              << sim.system().particles().nLocal << " particles\n";
+    EXPECT_GE(mostReaching, 20u) << "fast spheres reached ahead";
+    EXPECT_GT(list.acrossFaces, 100u) << "contacts across the faces";
+    EXPECT_EQ(list.missing, 0u);
+    EXPECT_EQ(list.duplicated, 0u);
 }

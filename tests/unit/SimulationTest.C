@@ -415,9 +415,7 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
             continue;
         }
         ++checks;
-        std::vector<std::pair<Label, Label>> listed =
-            sim.system().listedPairIds();
-        std::sort(listed.begin(), listed.end());
+        std::vector<System::ListedPair> listed = sim.system().listedPairs();
         duplicated += listed.size()
           - (std::unique(listed.begin(), listed.end()) - listed.begin());
         listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
@@ -435,10 +433,11 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
                     continue;
                 }
                 ++live;
-                const std::pair<Label, Label> key
-                (
-                    std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])
-                );
+                const System::ListedPair key
+                {
+                    std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]),
+                    {{0, 0, 0}}
+                };
                 missing +=
                     !std::binary_search(listed.begin(), listed.end(), key);
             }
