@@ -164,7 +164,7 @@ double System::maxRadius() const
 
 bool System::needsRebuild() const
 {
-    if (!listValid_ || wokenSinceBuild_)
+    if (!listValid_)
     {
         return true;
     }
@@ -367,7 +367,6 @@ void System::rebuild()
         p.position.begin(), p.position.begin() + p.nLocal
     );
     listValid_ = true;
-    wokenSinceBuild_ = false;
     ++nRebuilds_;
 }
 
@@ -1084,40 +1083,37 @@ void System::listWoken(const std::vector<int>& woken)
     // A particle asleep at the last build has not moved since; its pairs
     // with particles awake at the build are listed (from their side), those
     // with particles asleep at the build were dormant and are added here
-    // with their springs, unless the other one woke before and added them. Near a periodic face ghost pairs would be
-    // involved too: there the list is rebuilt instead.
+    // with their springs, once: a pair of two that wake in the same step
+    // from the side buildPairs would list it from. Pairs across a periodic
+    // face are (local of the smaller id, ghost of the larger), found
+    // around the woken particle for ghost partners and around its own
+    // ghosts for local partners. Sleeping particles and their ghosts are
+    // where the last build put them in the cell list.
     ParticleStore& p = particles_;
-    if (!listValid_ || wokenSinceBuild_)
+    if (!listValid_)
     {
         return;
-    }
-    if (periodic_.kind() != PeriodicBoundary::Kind::none)
-    {
-        for (const int i : woken)
-        {
-            if (periodic_.distanceToBoundary(p.position[i]) < contactRange_)
-            {
-                wokenSinceBuild_ = true;
-                return;
-            }
-        }
     }
     wokenNow_.assign(p.nLocal, 0);
     for (const int i : woken)
     {
-        wokenNow_[i] = 1;
+        wokenNow_[i] = asleepAtBuild_[i];   // awake at the build: all listed
     }
     const CellGrid& grid = grid_;
-    for (const int i : woken)
+    auto addPair = [&](int i, int j, char reaction)
     {
-        if (!asleepAtBuild_[i])
-        {
-            continue;               // awake at the build: all listed
-        }
+        pairI_.push_back(i);
+        pairJ_.push_back(j);
+        pairReaction_.push_back(reaction);
+        pairSpring_.push_back(Vec3::Zero());
+        recoverSpring(pairI_.size() - 1);
+    };
+    // Calls visit(j) for every particle or ghost j listed in the 27 cells
+    // around x at the last build.
+    auto around = [&](const Vec3& x, auto visit)
+    {
         int cx, cy, cz;
-        grid.index(p.position[i], cx, cy, cz);
-        const Vec3& xi = p.position[i];
-        const double ri = p.radius[i] + skin_;
+        grid.index(x, cx, cy, cz);
         for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, grid.nz - 1); ++dz)
         for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, grid.ny - 1); ++dy)
         for (int dx = std::max(cx - 1, 0); dx <= std::min(cx + 1, grid.nx - 1); ++dx)
@@ -1125,28 +1121,69 @@ void System::listWoken(const std::vector<int>& woken)
             const std::size_t c = (std::size_t(dz)*grid.ny + dy)*grid.nx + dx;
             for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
             {
-                const int j = cellMembers_[s];
-                // dormant: both asleep at the build, and not added yet
-                if
-                (
-                    p.isGhost(j) || j == i || !asleepAtBuild_[j]
-                 || !(p.asleep[j] || (wokenNow_[j] && j > i))
-                )
-                {
-                    continue;
-                }
-                const double reach = ri + p.radius[j];
-                if ((p.position[j] - xi).squaredNorm() >= reach*reach)
-                {
-                    continue;
-                }
-                pairI_.push_back(i);
-                pairJ_.push_back(j);
-                pairReaction_.push_back(1);
-                pairSpring_.push_back(Vec3::Zero());
-                recoverSpring(pairI_.size() - 1);
+                visit(cellMembers_[s]);
             }
         }
+    };
+    auto within = [&](int i, int j)
+    {
+        const double reach = p.radius[i] + p.radius[j] + skin_;
+        return (p.position[j] - p.position[i]).squaredNorm() < reach*reach;
+    };
+    // Dormant with a woken local i and not added from the other side.
+    auto dormantWith = [&](int i, int j)
+    {
+        return asleepAtBuild_[j] && (p.asleep[j] || (wokenNow_[j] && j > i));
+    };
+
+    for (const int i : woken)
+    {
+        if (!wokenNow_[i])
+        {
+            continue;
+        }
+        around(p.position[i], [&](int j)
+        {
+            if (!p.isGhost(j))
+            {
+                if (j != i && dormantWith(i, j) && within(i, j))
+                {
+                    addPair(i, j, 1);
+                }
+                return;
+            }
+            // ghost of o: listed from here when id i < id o
+            const int o = p.ghostOwner[j - p.nLocal];
+            if
+            (
+                o != i && p.id[i] < p.id[o] && asleepAtBuild_[o]
+             && (p.asleep[o] || wokenNow_[o]) && within(i, j)
+            )
+            {
+                addPair(i, j, 1);
+            }
+        });
+    }
+    // The woken particles' ghosts with sleeping local partners of smaller
+    // id (woken partners added them above).
+    for (std::size_t g = p.nLocal; g < p.size(); ++g)
+    {
+        const int o = p.ghostOwner[g - p.nLocal];
+        if (!wokenNow_[o])
+        {
+            continue;
+        }
+        around(p.position[g], [&](int j)
+        {
+            if
+            (
+                !p.isGhost(j) && j != o && p.id[j] < p.id[o]
+             && asleepAtBuild_[j] && p.asleep[j] && within(j, int(g))
+            )
+            {
+                addPair(j, int(g), 1);
+            }
+        });
     }
 }
 

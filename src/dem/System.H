@@ -168,8 +168,8 @@ public:
     };
     std::vector<ListedPair> listedPairs() const;
     // Whether the list holds every pair within reach now (after a step in
-    // which a particle woke near a periodic face it does not until the
-    // next step rebuilds it, before any force is computed).
+    // which a particle has moved past its reach it does not, until the
+    // next step rebuilds it before any force is computed).
     bool listIsCurrent() const { return !needsRebuild(); }
     // Elastic energy stored in the normal springs, sum of 2/5 kn dn^(5/2).
     double elasticEnergy() const;
@@ -264,7 +264,6 @@ private:
     // Springs of contacts between two sleeping particles, which are not
     // listed (their forces are not evaluated) until one of them wakes.
     SpringTable dormantSprings_;
-    bool wokenSinceBuild_ = false;
 
     // The cell list of the last build (over locals and ghosts).
     CellGrid grid_;

@@ -671,7 +671,9 @@ void demCase::report(Ostream& os) const
     const long steps = system.stepCount() - lastReport_.steps;
     const double stepsPerSecond = wallInterval > 0 ? steps/wallInterval : 0;
     const double simulated = system.time() - lastReport_.time;
-    const double left = max(runTime_.endTime().value() - system.time(), 0.0);
+    // (round-off below a ns of simulated time is no time left)
+    const double remaining = runTime_.endTime().value() - system.time();
+    const double left = remaining > 1e-9 ? remaining : 0.0;
     const double eta = simulated > 0 ? wallInterval*left/simulated : 0;
     const long rebuilds = system.nRebuilds() - lastReport_.rebuilds;
     lastReport_ = {wall, system.time(), system.stepCount(), system.nRebuilds()};
@@ -749,6 +751,7 @@ void demCase::runAlone(Time& runTime)
 
     const scalar reportSeconds = 10;
     scalar lastReport = runTime.elapsedClockTime();
+    bool reported = true;
     while (runTime.run())
     {
         ++runTime;
@@ -758,15 +761,18 @@ void demCase::runAlone(Time& runTime)
             write();
             runTime.write();
         }
-        if
-        (
+        reported =
             runTime.writeTime()
-         || runTime.elapsedClockTime() - lastReport >= reportSeconds
-        )
+         || runTime.elapsedClockTime() - lastReport >= reportSeconds;
+        if (reported)
         {
             report(Info);
             lastReport = runTime.elapsedClockTime();
         }
+    }
+    if (!reported)
+    {
+        report(Info);   // the end, when it is no write time
     }
 }
 

@@ -77,8 +77,8 @@ public:
     void report(Ostream& os) const;
 
     //- Runs the DEM alone (no gas) to runTime's end: written at each write
-    //  time, reported at the start, then and at least every 10 s of wall
-    //  time.
+    //  time, reported at the start, then, at least every 10 s of wall time
+    //  and at the end.
     void runAlone(Time& runTime);
 
     const dem::Simulation& simulation() const { return *simulation_; }
