@@ -1,11 +1,11 @@
 // Momentum without the pressure and gravity terms (pEqn.H adds them),
-// with the drag implicit in U.
+// with the drag implicit in U; the stresses of the selected turbulence
+// model (laminar: -div(eps nu (grad U + dev2(grad U^T)))).
 fvVectorMatrix UEqn
 (
     fvm::ddt(voidage, U)
   + fvm::div(phi, U)
-  - fvm::laplacian(voidage*nu, U)
-  - fvc::div((voidage*nu)*dev2(T(fvc::grad(U))))
+  + turbulence->divDevRhoReff(U)
  ==
     coupling.dragSource(U)
 );

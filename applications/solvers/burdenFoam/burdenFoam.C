@@ -3,8 +3,9 @@
 
 Description
     Coupled unresolved CFD-DEM solver (SPEC §1, §3): the volume-averaged
-    Navier-Stokes equations (VANS) of an incompressible, laminar gas with a
-    void fraction field, and the in-tree DEM (constant/demProperties,
+    Navier-Stokes equations (VANS) of an incompressible gas (laminar by
+    default, OpenFOAM's turbulence models selectable) with a void fraction
+    field, and the in-tree DEM (constant/demProperties,
     src/demFoam/demCase.H) advanced in sub-steps within each CFD step.
     With `gas false;` in constant/couplingProperties it runs the DEM only
     (no gas solve, no voidage mapping), like burdenDemFoam.
@@ -16,8 +17,14 @@ Description
 
         d(eps)/dt + div(eps U) = 0
 
-        d(eps U)/dt + div(eps U U) - div(eps nu (grad U + dev2(grad U^T)))
+        d(eps U)/dt + div(eps U U) - div(eps nuEff (grad U + dev2(grad U^T)))
             = -eps_p grad(p) + eps g + (1/rho) S_drag
+
+    with nuEff = nu (laminar) or nu + nut of the model selected in
+    constant/turbulenceProperties (gasTurbulenceModels.C: RAS kEpsilon,
+    realizableKE, kOmegaSST; LES Smagorinsky, WALE), whose transport
+    equations carry eps as the phase fraction. The drag laws take the
+    laminar nu.
 
     Momentum model B (default; the paper's eq. 4: -grad p on the fluid minus
     the particle-fluid interaction force F_pf, the particles feel the drag
@@ -69,7 +76,9 @@ Description
     couplingProperties: gas, holdParticles (true: the DEM is not advanced,
     the particles stay where they start: fixed beds), dragModel,
     momentumModel, voidage { scheme centre|divided; smoothingPasses;
-    minimum; } (particleFluidCoupling.H). transportProperties: rho, nu.
+    minimum; } (particleFluidCoupling.H). transportProperties:
+    transportModel Newtonian, rho, nu. turbulenceProperties: simulationType
+    laminar | RAS | LES.
 
     Written fields: U, p, phi, voidage, dragCoefficient (sum w K/V_c,
     kg/(m^3 s)), particleVelocity (volume-weighted mean per cell), and
@@ -102,6 +111,8 @@ Description
 #include "pimpleControl.H"
 #include "constrainHbyA.H"
 #include "constrainPressure.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
 
 #include "demCase.H"
 #include "particleFluidCoupling.H"
@@ -341,6 +352,12 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 #include "pEqn.H"
+            }
+            if (pimple.turbCorr())
+            {
+                phiGas = phi/fvc::interpolate(voidage);
+                laminarTransport.correct();
+                turbulence->correct();
             }
         }
         gasSeconds += since(start);

@@ -1,15 +1,42 @@
-// Gas properties
-IOdictionary transportProperties
+// Gas properties: transportProperties holds rho (for the particles' forces
+// and the pressure in Pa) and the Newtonian nu; OpenFOAM's transport model
+// reads it (transportModel Newtonian, the only one the drag laws allow).
+Info<< "Reading field U" << endl;
+volVectorField U
 (
     IOobject
     (
-        "transportProperties",
-        runTime.constant(),
+        "U",
+        runTime.timeName(),
         mesh,
         IOobject::MUST_READ,
-        IOobject::NO_WRITE
-    )
+        IOobject::AUTO_WRITE
+    ),
+    mesh
 );
+// (the transport model needs a flux; the coupled one, phi, follows below)
+surfaceScalarField phiGas
+(
+    IOobject
+    (
+        "phiGas",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    fvc::flux(U)
+);
+singlePhaseTransportModel laminarTransport(U, phiGas);
+const dictionary& transportProperties = laminarTransport;
+if (transportProperties.get<word>("transportModel") != "Newtonian")
+{
+    FatalIOErrorInFunction(transportProperties)
+        << "entry 'transportModel' = "
+        << transportProperties.get<word>("transportModel")
+        << ": the drag laws take a constant viscosity; only Newtonian is"
+        << " allowed" << exit(FatalIOError);
+}
 const dimensionedScalar rho("rho", dimDensity, transportProperties);
 const dimensionedScalar nu("nu", dimViscosity, transportProperties);
 if (!(rho.value() > 0 && nu.value() > 0))
@@ -65,19 +92,6 @@ volScalarField p
     mesh
 );
 
-Info<< "Reading field U" << endl;
-volVectorField U
-(
-    IOobject
-    (
-        "U",
-        runTime.timeName(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::AUTO_WRITE
-    ),
-    mesh
-);
 
 particleFluidCoupling coupling
 (
@@ -101,6 +115,20 @@ surfaceScalarField phi
     ),
     fvc::interpolate(voidage)*fvc::flux(U)
 );
+phiGas = phi/fvc::interpolate(voidage);
+
+// Gas stresses: OpenFOAM's turbulence models in the phase form, eps the
+// phase fraction, phi its flux, phiGas = phi/eps_f the flux of U
+// (gasTurbulenceModels.C; constant/turbulenceProperties)
+autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
+    turbulence
+    (
+        PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
+        (
+            voidage, U, phi, phiGas, laminarTransport
+        )
+    );
+turbulence->validate();
 
 pimpleControl pimple(mesh);
 
