@@ -5,7 +5,6 @@
 #include "cyclicPolyPatch.H"
 #include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
-#include "cellLocation.H"
 
 namespace Foam
 {
@@ -52,11 +51,6 @@ std::vector<dem::Vec3> unitSatellites()
     return points;
 }
 
-vector toVector(const dem::Vec3& v)
-{
-    return vector(v.x(), v.y(), v.z());
-}
-
 dem::Vec3 toVec3(const vector& v)
 {
     return dem::Vec3(v.x(), v.y(), v.z());
@@ -98,6 +92,7 @@ particleFluidCoupling::particleFluidCoupling
     model_(momentumModel::B),
     drag_(dragModel::New(couplingDict, rho, rho*nu)),
     search_(mesh),
+    cells_(search_),
     voidage_
     (
         fieldIO(mesh, "voidage", true), mesh,
@@ -213,8 +208,6 @@ void particleFluidCoupling::locate(const dem::System& dem)
     smallestCell_ = GREAT;
     const scalarField& cellVolume = mesh_.V();
 
-    std::unordered_map<dem::Label, label> cellNow;
-    cellNow.reserve(n);
     // Satellites per cell of one particle (few cells: a short list)
     std::vector<std::pair<label, int>> counts;
     std::vector<Eigen::Matrix3d> countRotation;
@@ -223,9 +216,7 @@ void particleFluidCoupling::locate(const dem::System& dem)
     {
         Eigen::Matrix3d rotation;
         const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
-        const auto last = lastCell_.find(p.id[i]);
-        const label seed = last == lastCell_.end() ? -1 : last->second;
-        const label celli = findCellFrom(search_, toVector(x), seed);
+        const label celli = cells_.find(p.id[i], x);
         if (celli < 0)
         {
             ++nOutside_;
@@ -233,7 +224,6 @@ void particleFluidCoupling::locate(const dem::System& dem)
             continue;
         }
         ++nMapped_;
-        cellNow[p.id[i]] = celli;
         const scalar cellSize = cbrt(cellVolume[celli]);
         if (2*p.radius[i] > cellSize)
         {
@@ -286,7 +276,7 @@ void particleFluidCoupling::locate(const dem::System& dem)
         }
         pairStart_.push_back(label(pairCell_.size()));
     }
-    lastCell_.swap(cellNow);
+    cells_.endPass();
 
     if (nLarger_ > 0 && !warnedLarger_)
     {

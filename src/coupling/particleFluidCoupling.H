@@ -89,11 +89,11 @@ SourceFiles
 #include "volFields.H"
 #include "fvMatricesFwd.H"
 #include "meshSearch.H"
+#include "cellLocation.H"
 #include "dragModel.H"
 
 #include "System.H"
 
-#include <unordered_map>
 #include <vector>
 
 namespace Foam
@@ -122,7 +122,7 @@ private:
     meshSearch search_;
 
     //- Cell of each particle (by id) at the last mapping: the search seed
-    std::unordered_map<dem::Label, label> lastCell_;
+    particleCellTracker cells_;
 
     // Of the last mapping, per local particle in the DEM's order then:
     // its weights w_ic as pairs [pairStart_[i], pairStart_[i+1]) of

@@ -454,7 +454,6 @@ void System::buildPairs(double rMax)
     CellGrid& grid = grid_;
     grid = CellGrid(lower, upper, contactRange_);
     const double cell = grid.cell;
-    const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
 
     const std::size_t nCells = grid.size();
     std::vector<int>& cellStart = cellStart_;
@@ -548,47 +547,34 @@ void System::buildPairs(double rMax)
         {
             continue;
         }
-        int cx, cy, cz;
-        grid.index(p.position[i], cx, cy, cz);
         const Vec3& xi = p.position[i];
         const double ri = p.radius[i] + skin_;
-        for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, nz - 1); ++dz)
-        for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, ny - 1); ++dy)
-        for (int dx = std::max(cx - 1, 0); dx <= std::min(cx + 1, nx - 1); ++dx)
+        forEachListedNear(xi, 1, [&](const int j)
         {
-            const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
-            for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+            char reaction = 1;
+            if (reaching(j))
             {
-                const int j = sorted[s];
-                char reaction = 1;
-                if (reaching(j))
+                return;
+            }
+            if (p.isGhost(j))
+            {
+                if (bothAsleep(i, j) || !listGhostPair(i, j, reaction))
                 {
-                    continue;
-                }
-                if (p.isGhost(j))
-                {
-                    if (bothAsleep(i, j) || !listGhostPair(i, j, reaction))
-                    {
-                        continue;
-                    }
-                }
-                else if (asleep(i) || (!asleep(j) && j <= i))
-                {
-                    // local pairs of a sleeping particle: from the awake
-                    // side; two awake ones: from the smaller index
-                    continue;
-                }
-                const double reach = ri + p.radius[j];
-                const double distance2 = (p.position[j] - xi).squaredNorm();
-                if (distance2 < reach*reach)
-                {
-                    pairI_.push_back(i);
-                    pairJ_.push_back(j);
-                    pairReaction_.push_back(reaction);
-                    pairSpring_.push_back(Vec3::Zero());
+                    return;
                 }
             }
-        }
+            else if (asleep(i) || (!asleep(j) && j <= i))
+            {
+                // local pairs of a sleeping particle: from the awake side;
+                // two awake ones: from the smaller index
+                return;
+            }
+            const double reach = ri + p.radius[j];
+            if ((p.position[j] - xi).squaredNorm() < reach*reach)
+            {
+                listPair(i, j, reaction);
+            }
+        });
     }
 
     // Pairs of a reaching particle with local partners of no larger reach
@@ -604,36 +590,24 @@ void System::buildPairs(double rMax)
         const Vec3& xi = p.position[i];
         const double ri = p.radius[i] + reach_[i];
         const int shells = int(std::ceil((ri + rMax + reach_[i])/cell));
-        int cx, cy, cz;
-        grid.index(xi, cx, cy, cz);
-        for (int dz = std::max(cz - shells, 0); dz <= std::min(cz + shells, nz - 1); ++dz)
-        for (int dy = std::max(cy - shells, 0); dy <= std::min(cy + shells, ny - 1); ++dy)
-        for (int dx = std::max(cx - shells, 0); dx <= std::min(cx + shells, nx - 1); ++dx)
+        forEachListedNear(xi, shells, [&](const int j)
         {
-            const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
-            for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+            if (p.isGhost(j) || j == int(i))
             {
-                const int j = sorted[s];
-                if (p.isGhost(j) || j == int(i))
-                {
-                    continue;
-                }
-                const bool fromJ = reach_[j] > reach_[i]
-                  || (reach_[j] == reach_[i] && j < int(i));
-                if (reaching(j) && fromJ)
-                {
-                    continue;
-                }
-                const double reach = ri + p.radius[j] + reach_[j];
-                if ((p.position[j] - xi).squaredNorm() < reach*reach)
-                {
-                    pairI_.push_back(int(i));
-                    pairJ_.push_back(j);
-                    pairReaction_.push_back(1);
-                    pairSpring_.push_back(Vec3::Zero());
-                }
+                return;
             }
-        }
+            const bool fromJ = reach_[j] > reach_[i]
+              || (reach_[j] == reach_[i] && j < int(i));
+            if (reaching(j) && fromJ)
+            {
+                return;
+            }
+            const double reach = ri + p.radius[j] + reach_[j];
+            if ((p.position[j] - xi).squaredNorm() < reach*reach)
+            {
+                listPair(int(i), j, 1);
+            }
+        });
     }
 
     // Pairs across a periodic face with a reaching particle: from the ghost
@@ -650,46 +624,34 @@ void System::buildPairs(double rMax)
         const Vec3& xg = p.position[g];
         const double rg = p.radius[g] + reach_[owner];
         const int shells = int(std::ceil((rg + rMax + reach_[owner])/cell));
-        int cx, cy, cz;
-        grid.index(xg, cx, cy, cz);
-        for (int dz = std::max(cz - shells, 0); dz <= std::min(cz + shells, nz - 1); ++dz)
-        for (int dy = std::max(cy - shells, 0); dy <= std::min(cy + shells, ny - 1); ++dy)
-        for (int dx = std::max(cx - shells, 0); dx <= std::min(cx + shells, nx - 1); ++dx)
+        forEachListedNear(xg, shells, [&](const int j)
         {
-            const std::size_t c = (std::size_t(dz)*ny + dy)*nx + dx;
-            for (int s = cellStart[c]; s < cellStart[c + 1]; ++s)
+            char reaction = 1;
+            if (p.isGhost(j))
             {
-                const int j = sorted[s];
-                char reaction = 1;
-                if (p.isGhost(j))
+                return;
+            }
+            if (j == owner)
+            {
+                if (!listGhostPair(j, int(g), reaction))
                 {
-                    continue;
-                }
-                if (j == owner)
-                {
-                    if (!listGhostPair(j, int(g), reaction))
-                    {
-                        continue;
-                    }
-                }
-                else if
-                (
-                    reach_[j] > reach_[owner]
-                 || (reach_[j] == reach_[owner] && j < owner)
-                )
-                {
-                    continue;
-                }
-                const double reach = rg + p.radius[j] + reach_[j];
-                if ((p.position[j] - xg).squaredNorm() < reach*reach)
-                {
-                    pairI_.push_back(j);
-                    pairJ_.push_back(int(g));
-                    pairReaction_.push_back(reaction);
-                    pairSpring_.push_back(Vec3::Zero());
+                    return;
                 }
             }
-        }
+            else if
+            (
+                reach_[j] > reach_[owner]
+             || (reach_[j] == reach_[owner] && j < owner)
+            )
+            {
+                return;
+            }
+            const double reach = rg + p.radius[j] + reach_[j];
+            if ((p.position[j] - xg).squaredNorm() < reach*reach)
+            {
+                listPair(j, int(g), reaction);
+            }
+        });
     }
 
     // Springs of contacts that existed before this rebuild: listed at the
@@ -1099,31 +1061,10 @@ void System::listWoken(const std::vector<int>& woken)
     {
         wokenNow_[i] = asleepAtBuild_[i];   // awake at the build: all listed
     }
-    const CellGrid& grid = grid_;
     auto addPair = [&](int i, int j, char reaction)
     {
-        pairI_.push_back(i);
-        pairJ_.push_back(j);
-        pairReaction_.push_back(reaction);
-        pairSpring_.push_back(Vec3::Zero());
+        listPair(i, j, reaction);
         recoverSpring(pairI_.size() - 1);
-    };
-    // Calls visit(j) for every particle or ghost j listed in the 27 cells
-    // around x at the last build.
-    auto around = [&](const Vec3& x, auto visit)
-    {
-        int cx, cy, cz;
-        grid.index(x, cx, cy, cz);
-        for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, grid.nz - 1); ++dz)
-        for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, grid.ny - 1); ++dy)
-        for (int dx = std::max(cx - 1, 0); dx <= std::min(cx + 1, grid.nx - 1); ++dx)
-        {
-            const std::size_t c = (std::size_t(dz)*grid.ny + dy)*grid.nx + dx;
-            for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
-            {
-                visit(cellMembers_[s]);
-            }
-        }
     };
     auto within = [&](int i, int j)
     {
@@ -1142,7 +1083,7 @@ void System::listWoken(const std::vector<int>& woken)
         {
             continue;
         }
-        around(p.position[i], [&](int j)
+        forEachListedNear(p.position[i], 1, [&](int j)
         {
             if (!p.isGhost(j))
             {
@@ -1173,7 +1114,7 @@ void System::listWoken(const std::vector<int>& woken)
         {
             continue;
         }
-        around(p.position[g], [&](int j)
+        forEachListedNear(p.position[g], 1, [&](int j)
         {
             if
             (

@@ -271,6 +271,35 @@ private:
     std::vector<int> cellMembers_;      // particle indices, cell by cell
     std::vector<char> asleepAtBuild_;   // local: its contacts dormant
     std::vector<char> wokenNow_;        // local, scratch of listWoken
+    // Calls visit(j) for every particle and ghost j that the last build put
+    // in the cells within `shells` cells of x's cell (1: the 27 around it).
+    template<class Visit>
+    void forEachListedNear(const Vec3& x, int shells, Visit visit) const
+    {
+        const CellGrid& g = grid_;
+        int cx, cy, cz;
+        g.index(x, cx, cy, cz);
+        for (int dz = std::max(cz - shells, 0); dz <= std::min(cz + shells, g.nz - 1); ++dz)
+        for (int dy = std::max(cy - shells, 0); dy <= std::min(cy + shells, g.ny - 1); ++dy)
+        for (int dx = std::max(cx - shells, 0); dx <= std::min(cx + shells, g.nx - 1); ++dx)
+        {
+            const std::size_t c = (std::size_t(dz)*g.ny + dy)*g.nx + dx;
+            for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+            {
+                visit(cellMembers_[s]);
+            }
+        }
+    }
+
+    // Appends the pair (i, j) to the neighbour list with no spring yet.
+    void listPair(int i, int j, char reaction)
+    {
+        pairI_.push_back(i);
+        pairJ_.push_back(j);
+        pairReaction_.push_back(reaction);
+        pairSpring_.push_back(Vec3::Zero());
+    }
+
     // By the owner's flag for a ghost: a ghost's copy dates from the last
     // build.
     bool bothAsleep(int i, int j) const

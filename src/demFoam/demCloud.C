@@ -2,22 +2,17 @@
 
 #include "passiveParticleCloud.H"
 #include "IOField.H"
-#include "cellLocation.H"
 
 namespace Foam
 {
-
-namespace
-{
-    vector toVector(const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
-}
 
 
 demCloud::demCloud(const polyMesh& mesh, const word& cloudName)
 :
     mesh_(mesh),
     cloudName_(cloudName),
-    search_(mesh)
+    search_(mesh),
+    cells_(search_)
 {}
 
 
@@ -32,22 +27,17 @@ label demCloud::write(const dem::System& system) const
     DynamicList<vector> U(n), omega(n);
     DynamicList<label> sizeClass(n), material(n);
 
-    std::unordered_map<dem::Label, label> cellNow;
-    cellNow.reserve(n);
     label outside = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
         Eigen::Matrix3d rotation;
         const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
-        const auto last = lastCell_.find(p.id[i]);
-        const label seed = last == lastCell_.end() ? -1 : last->second;
-        const label celli = findCellFrom(search_, toVector(x), seed);
+        const label celli = cells_.find(p.id[i], x);
         if (celli < 0)
         {
             ++outside;
             continue;
         }
-        cellNow[p.id[i]] = celli;
 
         passiveParticle* particle =
             new passiveParticle(mesh_, toVector(x), celli);
@@ -61,7 +51,7 @@ label demCloud::write(const dem::System& system) const
         sizeClass.append(p.sizeClass[i]);
         material.append(p.material[i]);
     }
-    lastCell_.swap(cellNow);
+    cells_.endPass();
 
     cloud.write();
     const auto writeField = [&cloud](const word& name, const auto& values)

@@ -22,10 +22,9 @@ Description
 
 #include "polyMesh.H"
 #include "meshSearch.H"
+#include "cellLocation.H"
 
 #include "System.H"
-
-#include <unordered_map>
 
 namespace Foam
 {
@@ -35,7 +34,7 @@ class demCloud
     const polyMesh& mesh_;
     const word cloudName_;
     meshSearch search_;
-    mutable std::unordered_map<dem::Label, label> lastCell_;
+    mutable particleCellTracker cells_;
 
 public:
 

@@ -75,6 +75,23 @@ System seamCollision(double phiMeet, double skinFactor, double rolling)
     return system;
 }
 
+// DRI in a sector of radius R with a steel floor and wall, under gravity,
+// at 20% of the Rayleigh time of 5 mm spheres, skin 1.25 mm.
+System walledSector(double R)
+{
+    const Material p = test::dri(), w = test::steel();
+    WallSet walls = test::floorOnly(1);
+    walls.addCylinder
+    (
+        {Vec3::Zero(), Vec3::UnitZ(), R, -0.01, 1.0, true}, 1, "wall"
+    );
+    return System
+    (
+        test::particleAndWall(p, w), std::move(walls), sector(),
+        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
+    );
+}
+
 // Every touching pair, over all periodic images, with at least one awake
 // particle, against the neighbour list: counts of live contacts, those not
 // listed, listed pairs that appear twice, and live contacts across a face
@@ -323,17 +340,7 @@ TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
     // middle, and the particles fill the bins next to the seams as densely
     // as the middle, within the statistical scatter of a random packing
     // (20%).
-    const Material p = test::dri(), w = test::steel();
-    WallSet walls = test::floorOnly(1);
-    walls.addCylinder
-    (
-        {Vec3::Zero(), Vec3::UnitZ(), 0.1, -0.01, 1.0, true}, 1, "wall"
-    );
-    System system
-    (
-        test::particleAndWall(p, w), std::move(walls), sector(),
-        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
-    );
+    System system = walledSector(0.1);
     InsertionRegion region;
     region.lower = Vec3(0, 0, 0.01);
     region.upper = Vec3(0.1, 0.0707, 0.08);
@@ -438,17 +445,7 @@ TEST(RotationalPeriodic, everyLiveContactListedOnceWhileFastSpheresCrossTheSeam)
     // fast spheres falls along both faces of the sector, crossing them as
     // it falls, onto a sleeping bed; every touching pair with an awake
     // particle is listed, and none twice.
-    const Material p = test::dri(), w = test::steel();
-    WallSet walls = test::floorOnly(1);
-    walls.addCylinder
-    (
-        {Vec3::Zero(), Vec3::UnitZ(), 0.08, -0.01, 1.0, true}, 1, "wall"
-    );
-    System system
-    (
-        test::particleAndWall(p, w), std::move(walls), sector(),
-        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
-    );
+    System system = walledSector(0.08);
     SleepSettings sleep;
     sleep.enabled = true;
     sleep.speed = 1e-3;
