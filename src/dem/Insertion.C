@@ -55,6 +55,19 @@ double InsertionRegion::volume() const
     return pi*radius*radius*length;
 }
 
+void InsertionRegion::bounds(Vec3& lo, Vec3& hi) const
+{
+    if (shape == Shape::box)
+    {
+        lo = lower;
+        hi = upper;
+        return;
+    }
+    const Vec3 top = base + length*axis.normalized();
+    lo = base.cwiseMin(top) - Vec3::Constant(radius);
+    hi = base.cwiseMax(top) + Vec3::Constant(radius);
+}
+
 Inserter::Inserter
 (
     std::string name,
@@ -125,12 +138,12 @@ double Inserter::particleMass(const System& system, int c) const
 bool Inserter::fits
 (
     const System& system,
+    const std::vector<Obstacle>& obstacles,
     double largestRadius,
     const Vec3& x,
     double r
 ) const
 {
-    const ParticleStore& p = system.particles();
     const PeriodicBoundary& periodic = system.periodic();
 
     // The candidate and, near a periodic boundary, its images.
@@ -154,12 +167,12 @@ bool Inserter::fits
     {
         return false;
     }
-    for (std::size_t j = 0; j < p.nLocal; ++j)
+    for (const Obstacle& o : obstacles)
     {
-        const double reach = r + p.radius[j];
+        const double reach = r + o.radius;
         for (int c = 0; c < nCopies; ++c)
         {
-            if ((copies[c] - p.position[j]).squaredNorm() < reach*reach)
+            if ((copies[c] - o.position).squaredNorm() < reach*reach)
             {
                 return false;
             }
@@ -176,7 +189,12 @@ bool Inserter::fits
     return true;
 }
 
-int Inserter::insertDue(System& system, Label& nextId)
+int Inserter::insertDue
+(
+    System& system,
+    Label& nextId,
+    Decomposition* decomposition
+)
 {
     if (system.time() < lastInsertion_ + interval_)
     {
@@ -189,9 +207,9 @@ int Inserter::insertDue(System& system, Label& nextId)
         return 0;
     }
 
-    // fits() tests against every local particle (those inserted now
-    // included): a candidate's periodic images may reach anywhere near the
-    // boundaries, and this runs only when a particle is due.
+    // fits() tests against every particle that may touch the region or
+    // its periodic images (those inserted now included); this runs only
+    // when a particle is due.
     const ParticleStore& p = system.particles();
     double largestRadius = 0;
     for (std::size_t i = 0; i < p.nLocal; ++i)
@@ -202,6 +220,26 @@ int Inserter::insertDue(System& system, Label& nextId)
     {
         largestRadius = std::max(largestRadius, 0.5*sc.diameter);
     }
+    std::vector<Obstacle> obstacles;
+    if (decomposition)
+    {
+        largestRadius = decomposition->communicator().max(largestRadius);
+        Vec3 lower, upper;
+        region_.bounds(lower, upper);
+        const Vec3 margin = Vec3::Constant(2*largestRadius);
+        obstacles = decomposition->ownedNear
+        (
+            system, lower - margin, upper + margin
+        );
+    }
+    else
+    {
+        for (std::size_t i = 0; i < p.nLocal; ++i)
+        {
+            obstacles.push_back({p.position[i], p.radius[i]});
+        }
+    }
+    const bool adds = !decomposition || decomposition->rank() == 0;
 
     lastInsertion_ = system.time();
     const int maxAttempts = 200;
@@ -228,12 +266,17 @@ int Inserter::insertDue(System& system, Label& nextId)
                     "region too small for class " + sc.name
                 );
             }
-            if (fits(system, largestRadius, x, r))
+            if (fits(system, obstacles, largestRadius, x, r))
             {
-                system.addParticle
-                (
-                    nextId++, x, velocity_, Vec3::Zero(), r, sc.material, c
-                );
+                if (adds)
+                {
+                    system.addParticle
+                    (
+                        nextId, x, velocity_, Vec3::Zero(), r, sc.material, c
+                    );
+                }
+                ++nextId;
+                obstacles.push_back({x, r});
                 classMass_[c] += m;
                 total += m;
                 ++insertedCount_;

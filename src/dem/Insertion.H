@@ -16,6 +16,7 @@
 // neighbour list every step.
 #pragma once
 
+#include "Decomposition.H"
 #include "System.H"
 #include "Types.H"
 
@@ -51,6 +52,8 @@ struct InsertionRegion
     // inside the region; false if the region is too small for it.
     bool randomPoint(std::mt19937_64& random, double r, Vec3& point) const;
     double volume() const;
+    // A box that holds the region.
+    void bounds(Vec3& lower, Vec3& upper) const;
 };
 
 class Inserter
@@ -70,8 +73,16 @@ public:
     );
 
     // Inserts what is due by system.time(); new ids from nextId on.
-    // Returns the number inserted.
-    int insertDue(System& system, Label& nextId);
+    // Returns the number inserted. Decomposed, every rank runs the same
+    // inserter against the owned particles of all ranks near the region,
+    // so all draw the same particles; rank 0 adds them, and the next
+    // rebuild hands them to their owners.
+    int insertDue
+    (
+        System& system,
+        Label& nextId,
+        Decomposition* decomposition = nullptr
+    );
 
     const std::string& name() const { return name_; }
     double insertedMass() const;
@@ -110,6 +121,7 @@ private:
     bool fits
     (
         const System& system,
+        const std::vector<Obstacle>& obstacles,
         double largestRadius,
         const Vec3& x,
         double r

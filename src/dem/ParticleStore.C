@@ -38,8 +38,42 @@ void ParticleStore::addLocal
     quietSteps.push_back(0);
     springRow.push_back(-1);
     dormantContacts.push_back(0);
+    haloOwner.push_back(-1);
     externalForce.push_back(Vec3::Zero());
     ++nLocal;
+}
+
+std::size_t ParticleStore::nOwned() const
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < nLocal; ++i)
+    {
+        n += !isHalo(i);
+    }
+    return n;
+}
+
+void ParticleStore::packLocal(std::size_t i, ByteWriter& out)
+{
+    forEachArray(false, [&](auto& values) { out.put(values[i]); });
+}
+
+void ParticleStore::unpackLocal(ByteReader& in, int owner)
+{
+    assert(nGhost() == 0);
+    forEachArray
+    (
+        false,
+        [&](auto& values)
+        {
+            using T = typename std::decay_t<decltype(values)>::value_type;
+            values.push_back(in.get<T>());
+        }
+    );
+    ++nLocal;
+    springRow.back() = -1;
+    dormantContacts.back() = 0;
+    haloOwner.back() = owner;
 }
 
 void ParticleStore::removeLocal(std::size_t i)
@@ -122,7 +156,7 @@ double ParticleStore::totalMass() const
     double sum = 0;
     for (std::size_t i = 0; i < nLocal; ++i)
     {
-        sum += mass[i];
+        sum += isHalo(i) ? 0.0 : mass[i];
     }
     return sum;
 }
@@ -132,6 +166,10 @@ double ParticleStore::kineticEnergy() const
     double sum = 0;
     for (std::size_t i = 0; i < nLocal; ++i)
     {
+        if (isHalo(i))
+        {
+            continue;
+        }
         sum += 0.5*mass[i]*velocity[i].squaredNorm()
              + 0.5*inertia[i]*angularVelocity[i].squaredNorm();
     }

@@ -1,11 +1,14 @@
 // Particle storage laid out for speed: one array per quantity (structure of
 // arrays), so the contact and integration loops stream through memory.
 //
-// Indices [0, nLocal) are the particles this system owns and integrates;
-// [nLocal, size()) are ghost images of owned particles across periodic
-// boundaries, rebuilt with the neighbour list and never integrated.
+// Indices [0, nLocal) are the local particles; [nLocal, size()) are ghost
+// images of local particles across periodic boundaries, rebuilt with the
+// neighbour list and never integrated. In a decomposed run (Decomposition.H)
+// some local particles are halo copies of particles another rank owns: they
+// are partners in contacts but neither integrated nor reported here.
 #pragma once
 
+#include "Communicator.H"
 #include "Types.H"
 
 #include <Eigen/Core>
@@ -65,6 +68,8 @@ struct ParticleStore
     // last rebuild (-1: none), and how many of its contacts are dormant.
     std::vector<int> springRow;
     std::vector<int> dormantContacts;
+    // The rank that owns a halo copy; -1 for a particle owned here.
+    std::vector<int> haloOwner;
 
     // Ghosts only, indexed from 0 at nLocal: owner's index and the transform
     // that maps the owner onto the ghost.
@@ -84,9 +89,20 @@ struct ParticleStore
         if (!onlyWithGhosts)
         {
             f(image); f(wallHistory); f(quietSteps); f(externalForce);
-            f(springRow); f(dormantContacts);
+            f(springRow); f(dormantContacts); f(haloOwner);
         }
     }
+
+    bool isHalo(std::size_t i) const { return haloOwner[i] >= 0; }
+    // Local particles owned here (all of them unless decomposed).
+    std::size_t nOwned() const;
+
+    // Appends local particle i's whole state to out (the neighbour-list
+    // bookkeeping and the halo owner excepted).
+    void packLocal(std::size_t i, ByteWriter& out);
+    // Appends a local particle from what packLocal wrote, as a halo copy
+    // owned by `owner` (-1: owned here).
+    void unpackLocal(ByteReader& in, int owner);
 
     std::size_t size() const { return position.size(); }
     std::size_t nGhost() const { return size() - nLocal; }
@@ -127,7 +143,7 @@ struct ParticleStore
     );
 
     // Total mass and kinetic energy (translational + rotational) of the
-    // local particles.
+    // particles owned here.
     double totalMass() const;
     double kineticEnergy() const;
 };

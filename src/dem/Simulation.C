@@ -1,5 +1,9 @@
 #include "Simulation.H"
+#include "Decomposition.H"
 #include "InputError.H"
+
+#include <algorithm>
+#include <unordered_set>
 
 #include <cstdio>
 #include <cstdlib>
@@ -88,15 +92,38 @@ Simulation::Simulation
 
 void Simulation::setInitialFromPresent()
 {
-    initialCount_ = long(system_.particles().nLocal);
+    initialCount_ = long(system_.particles().nOwned());
     initialMass_ = system_.particles().totalMass();
+    if (Decomposition* d = system_.decomposition())
+    {
+        initialCount_ = long(d->communicator().sum(double(initialCount_)));
+        initialMass_ = d->communicator().sum(initialMass_);
+    }
+}
+
+void Simulation::distribute()
+{
+    Decomposition* d = system_.decomposition();
+    if (!d)
+    {
+        return;
+    }
+    d->distribute(system_);
+    if (d->rank() != 0)
+    {
+        for (Sink& sink : sinks_)
+        {
+            sink.count = 0;
+            sink.mass = 0;
+        }
+    }
 }
 
 void Simulation::step()
 {
     for (Inserter& inserter : inserters_)
     {
-        inserter.insertDue(system_, nextId_);
+        inserter.insertDue(system_, nextId_, system_.decomposition());
     }
     system_.step();
     drainAndCheck();
@@ -108,6 +135,10 @@ void Simulation::drainAndCheck()
     std::vector<std::size_t> removed;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
+        if (p.isHalo(i))
+        {
+            continue;       // its owner drains and checks it
+        }
         const Vec3& x = p.position[i];
         bool drained = false;
         for (Sink& sink : sinks_)
@@ -151,12 +182,26 @@ MassLedger Simulation::ledger() const
         l.insertedCount += inserter.insertedCount();
         l.insertedMass += inserter.insertedMass();
     }
-    l.presentCount = long(system_.particles().nLocal);
+    l.presentCount = long(system_.particles().nOwned());
     l.presentMass = system_.particles().totalMass();
     for (const Sink& sink : sinks_)
     {
         l.removedCount += sink.count;
         l.removedMass += sink.mass;
+    }
+    // Inserters are the same on every rank; the rest is summed.
+    if (Decomposition* d = system_.decomposition())
+    {
+        std::vector<double> local
+        {
+            double(l.presentCount), l.presentMass, double(l.removedCount),
+            l.removedMass
+        };
+        d->communicator().sum(local);
+        l.presentCount = long(local[0]);
+        l.presentMass = local[1];
+        l.removedCount = long(local[2]);
+        l.removedMass = local[3];
     }
     return l;
 }
@@ -174,9 +219,16 @@ void Simulation::writeState(const std::string& fileName)
        << "time " << hex(system_.time()) << " steps " << system_.stepCount()
        << " nextId " << nextId_ << '\n'
        << "initial " << initialCount_ << ' ' << hex(initialMass_) << '\n'
-       << "particles " << p.nLocal << '\n';
+       << "particles " << p.nOwned() << '\n';
+    // A processor writes the particles it owns and their contacts.
+    std::unordered_set<Label> owned;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
+        owned.insert(p.id[i]);
         os << p.id[i] << ' ' << p.material[i] << ' ' << p.sizeClass[i] << ' '
            << hex(p.radius[i]);
         writeVec(os, p.position[i]);
@@ -201,7 +253,19 @@ void Simulation::writeState(const std::string& fileName)
         }
         os << '\n';
     }
-    const std::vector<System::PairSpring> springs = system_.pairSprings();
+    std::vector<System::PairSpring> springs = system_.pairSprings();
+    springs.erase
+    (
+        std::remove_if
+        (
+            springs.begin(), springs.end(),
+            [&](const System::PairSpring& s)
+            {
+                return !owned.count(s.idA) && !owned.count(s.idB);
+            }
+        ),
+        springs.end()
+    );
     os << "springs " << springs.size() << '\n';
     for (const System::PairSpring& s : springs)
     {
@@ -226,29 +290,65 @@ void Simulation::writeState(const std::string& fileName)
     }
 }
 
-void Simulation::readState(const std::string& fileName)
+void Simulation::readState(const std::vector<std::string>& fileNames)
 {
-    read(fileName, false);
+    read(fileNames, false);
 }
 
-void Simulation::readParticles(const std::string& fileName)
+void Simulation::readParticles(const std::vector<std::string>& fileNames)
 {
-    read(fileName, true);
+    read(fileNames, true);
 }
 
-void Simulation::read(const std::string& fileName, bool particlesOnly)
+void Simulation::read
+(
+    const std::vector<std::string>& fileNames,
+    bool particlesOnly
+)
+{
+    if (system_.particles().nLocal != 0)
+    {
+        throw InputError
+        (
+            fileNames.at(0), "particles", "read into a system that has particles"
+        );
+    }
+    std::vector<System::PairSpring> springs;
+    std::vector<Vec3> force, torque, rollingTorque;
+    std::vector<double> rollingLimit;
+    double time = 0;
+    long steps = 0;
+    for (std::size_t f = 0; f < fileNames.size(); ++f)
+    {
+        readPart
+        (
+            fileNames[f], particlesOnly, f == 0, springs, force, torque,
+            rollingTorque, rollingLimit, time, steps
+        );
+    }
+    system_.setPairSprings(springs);
+    system_.setLoads(force, torque, rollingTorque, rollingLimit);
+    system_.setTime(time, steps);
+}
+
+void Simulation::readPart
+(
+    const std::string& fileName,
+    bool particlesOnly,
+    bool first,
+    std::vector<System::PairSpring>& springs,
+    std::vector<Vec3>& force,
+    std::vector<Vec3>& torque,
+    std::vector<Vec3>& rollingTorque,
+    std::vector<double>& rollingLimit,
+    double& time,
+    long& steps
+)
 {
     std::ifstream is(fileName);
     if (!is)
     {
         throw InputError(fileName, "", "cannot open the DEM state file");
-    }
-    if (system_.particles().nLocal != 0)
-    {
-        throw InputError
-        (
-            fileName, "particles", "read into a system that has particles"
-        );
     }
     std::string header;
     std::getline(is, header);
@@ -260,10 +360,22 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
         );
     }
     expectWord(is, "time", fileName);
-    const double time = readHex(is);
-    long steps = 0;
+    const double partTime = readHex(is);
+    long partSteps = 0;
     expectWord(is, "steps", fileName);
-    is >> steps;
+    is >> partSteps;
+    if (first)
+    {
+        time = partTime;
+        steps = partSteps;
+    }
+    else if (partTime != time || partSteps != steps)
+    {
+        throw InputError
+        (
+            fileName, "time", "differs from the other processors' states"
+        );
+    }
     expectWord(is, "nextId", fileName);
     Label nextId = 0;
     is >> nextId;
@@ -272,7 +384,7 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     long initialCount = 0;
     is >> initialCount;
     const double initialMass = readHex(is);
-    if (!particlesOnly)
+    if (!particlesOnly && first)
     {
         initialCount_ = initialCount;
         initialMass_ = initialMass;
@@ -281,8 +393,11 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     expectWord(is, "particles", fileName);
     std::size_t n = 0;
     is >> n;
-    std::vector<Vec3> force(n), torque(n), rollingTorque(n);
-    std::vector<double> rollingLimit(n);
+    const std::size_t base = system_.particles().nLocal;
+    force.resize(base + n);
+    torque.resize(base + n);
+    rollingTorque.resize(base + n);
+    rollingLimit.resize(base + n);
     std::vector<ImageShift> image(n);
     std::vector<int> asleep(n), quietSteps(n);
     std::vector<WallContactHistory> history(n);
@@ -295,10 +410,10 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
         const Vec3 x = readVec(is);
         const Vec3 v = readVec(is);
         const Vec3 w = readVec(is);
-        force[i] = readVec(is);
-        torque[i] = readVec(is);
-        rollingTorque[i] = readVec(is);
-        rollingLimit[i] = readHex(is);
+        force[base + i] = readVec(is);
+        torque[base + i] = readVec(is);
+        rollingTorque[base + i] = readVec(is);
+        rollingLimit[base + i] = readHex(is);
         is >> image[i].x() >> image[i].y() >> image[i].z() >> asleep[i]
            >> quietSteps[i];
         for (int s = 0; s < WallContactHistory::nSlots; ++s)
@@ -329,26 +444,24 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     ParticleStore& p = system_.particles();
     for (std::size_t i = 0; i < n; ++i)
     {
-        p.image[i] = image[i];
+        p.image[base + i] = image[i];
         // A state written with sleeping on starts awake in a run without.
-        p.asleep[i] = char(system_.sleep().enabled && asleep[i]);
-        p.quietSteps[i] = quietSteps[i];
-        p.wallHistory[i] = history[i];
+        p.asleep[base + i] = char(system_.sleep().enabled && asleep[i]);
+        p.quietSteps[base + i] = quietSteps[i];
+        p.wallHistory[base + i] = history[i];
     }
 
     expectWord(is, "springs", fileName);
     std::size_t nSprings = 0;
     is >> nSprings;
-    std::vector<System::PairSpring> springs(nSprings);
-    for (System::PairSpring& s : springs)
+    for (std::size_t k = 0; k < nSprings && is; ++k)
     {
+        System::PairSpring s;
         is >> s.idA >> s.idB >> s.relativeImage.x() >> s.relativeImage.y()
            >> s.relativeImage.z();
         s.tangentialOverlap = readVec(is);
+        springs.push_back(s);
     }
-    system_.setPairSprings(springs);
-    system_.setLoads(force, torque, rollingTorque, rollingLimit);
-    system_.setTime(time, steps);
     if (particlesOnly)
     {
         return;
@@ -379,7 +492,11 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
                 fileName, "inserters", "expected inserter " + inserter.name()
             );
         }
-        inserter.setState(line.substr(prefix.size()));
+        // Inserters are the same on every processor (Decomposition.H).
+        if (first)
+        {
+            inserter.setState(line.substr(prefix.size()));
+        }
     }
     expectWord(is, "sinks", fileName);
     std::size_t nSinks = 0;
@@ -391,8 +508,12 @@ void Simulation::read(const std::string& fileName, bool particlesOnly)
     for (Sink& sink : sinks_)
     {
         std::string name;
-        is >> name >> sink.count;
-        sink.mass = readHex(is);
+        long count = 0;
+        is >> name >> count;
+        const double mass = readHex(is);
+        // Processors count what they drained.
+        sink.count = (first ? 0 : sink.count) + count;
+        sink.mass = (first ? 0 : sink.mass) + mass;
         if (name != sink.name)
         {
             throw InputError(fileName, "sinks", "expected sink " + sink.name);

@@ -82,6 +82,7 @@ public:
     // read, before charging).
     void setInitialFromPresent();
 
+    // Summed over the ranks of a decomposed run (collective).
     MassLedger ledger() const;
 
     // Exact restart state (hexadecimal floating point): particles in their
@@ -89,12 +90,20 @@ public:
     // sinks and ledger. Writing makes this instant a restart point
     // (System::checkpoint), so a run continued after writing and a run
     // restarted from the file take bit-identical paths.
+    //
+    // Decomposed, each processor writes the particles it owns; reading
+    // several files (the processors' states of one time) merges them.
     void writeState(const std::string& fileName);
-    void readState(const std::string& fileName);
+    void readState(const std::vector<std::string>& fileNames);
 
-    // Reads only the particles and their contacts of a state file (a bed
+    // Reads only the particles and their contacts of state files (a bed
     // made by another run), as this run's initial particles.
-    void readParticles(const std::string& fileName);
+    void readParticles(const std::vector<std::string>& fileNames);
+
+    // Decomposed, after every rank has read the same whole state: each
+    // keeps what it owns (Decomposition::distribute), and the sinks'
+    // counts stay on rank 0.
+    void distribute();
 
     // Sets the clock (after readParticles: the bed's time is not ours).
     void resetClock(double time) { system_.setTime(time, 0); }
@@ -110,7 +119,20 @@ private:
     double initialMass_ = 0;
 
     void drainAndCheck();
-    void read(const std::string& fileName, bool particlesOnly);
+    void read(const std::vector<std::string>& fileNames, bool particlesOnly);
+    void readPart
+    (
+        const std::string& fileName,
+        bool particlesOnly,
+        bool first,
+        std::vector<System::PairSpring>& springs,
+        std::vector<Vec3>& force,
+        std::vector<Vec3>& torque,
+        std::vector<Vec3>& rollingTorque,
+        std::vector<double>& rollingLimit,
+        double& time,
+        long& steps
+    );
 };
 
 } // namespace dem

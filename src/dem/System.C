@@ -1,5 +1,6 @@
 #include "System.H"
 #include "CellGrid.H"
+#include "Decomposition.H"
 #include "HertzMindlin.H"
 
 #include <algorithm>
@@ -159,7 +160,12 @@ double System::maxRadius() const
     {
         r = std::max(r, particles_.radius[i]);
     }
-    return r;
+    return decomposition_ ? decomposition_->communicator().max(r) : r;
+}
+
+bool System::anyRank(bool flag) const
+{
+    return decomposition_ ? decomposition_->communicator().anyTrue(flag) : flag;
 }
 
 bool System::needsRebuild() const
@@ -334,10 +340,19 @@ void System::rebuild()
 
     const double rMax = maxRadius();
     contactRange_ = 2*rMax + skin_;
+    if (decomposition_)
+    {
+        // The reach is at most one cell (chooseReach).
+        decomposition_->exchange(*this, 2*rMax + 2*contactRange_);
+    }
     if (stepCount_ >= nextSortStep_)
     {
         sortByCell();
         nextSortStep_ = stepCount_ + sortIntervalSteps;
+    }
+    if (decomposition_)
+    {
+        decomposition_->indexHalo(p);
     }
     updateAxisCore(rMax);
     chooseReach();
@@ -552,7 +567,7 @@ void System::buildPairs(double rMax)
         forEachListedNear(xi, 1, [&](const int j)
         {
             char reaction = 1;
-            if (reaching(j))
+            if (reaching(j) || haloPair(i, j))
             {
                 return;
             }
@@ -592,7 +607,7 @@ void System::buildPairs(double rMax)
         const int shells = int(std::ceil((ri + rMax + reach_[i])/cell));
         forEachListedNear(xi, shells, [&](const int j)
         {
-            if (p.isGhost(j) || j == int(i))
+            if (p.isGhost(j) || j == int(i) || haloPair(int(i), j))
             {
                 return;
             }
@@ -627,7 +642,7 @@ void System::buildPairs(double rMax)
         forEachListedNear(xg, shells, [&](const int j)
         {
             char reaction = 1;
-            if (p.isGhost(j))
+            if (p.isGhost(j) || haloPair(j, int(g)))
             {
                 return;
             }
@@ -692,7 +707,7 @@ void System::kick(double halfStep)
     const bool sleeping = sleep_.enabled;
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (sleeping && p.asleep[i])
+        if ((sleeping && p.asleep[i]) || p.isHalo(i))
         {
             continue;
         }
@@ -726,11 +741,13 @@ void System::kick(double halfStep)
 
 void System::step()
 {
-    if (!listValid_)
+    // Decomposed, every rank rebuilds and recomputes when any must: a
+    // particle inserted or removed on one changes the contacts of all.
+    if (anyRank(!listValid_))
     {
         rebuild();
     }
-    if (!forcesValid_)
+    if (anyRank(!forcesValid_))
     {
         computeForces();
     }
@@ -740,18 +757,27 @@ void System::step()
     ParticleStore& p = particles_;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (!(sleep_.enabled && p.asleep[i]))
+        if (!(sleep_.enabled && p.asleep[i]) && !p.isHalo(i))
         {
             p.position[i] += dt*p.velocity[i];
         }
     }
-    if (needsRebuild())
+    std::vector<int> wokenHalo;
+    if (decomposition_)
+    {
+        decomposition_->updateHalo(p, wokenHalo);
+    }
+    if (anyRank(needsRebuild()))
     {
         rebuild();
     }
     else
     {
         periodic_.updateGhosts(p);
+        if (sleep_.enabled && !wokenHalo.empty())
+        {
+            listWoken(wokenHalo);
+        }
     }
     computeForces();
     kick(0.5*dt);
@@ -868,7 +894,7 @@ void System::wallContactForces()
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
         const int begin = nearWallStart_[i], end = nearWallStart_[i + 1];
-        if (begin == end || (sleep_.enabled && p.asleep[i]))
+        if (begin == end || (sleep_.enabled && p.asleep[i]) || p.isHalo(i))
         {
             continue;
         }
@@ -994,9 +1020,10 @@ void System::wakeAndSleep()
     // Woken particles restart from rest: the first half kick of the next
     // step must not use this step's incomplete load.
     std::vector<int> woken;
+    // Halo copies follow their owners (Decomposition::updateHalo).
     for (const int i : wakeRequests_)
     {
-        if (p.asleep[i])
+        if (p.asleep[i] && !p.isHalo(i))
         {
             woken.push_back(i);
             p.asleep[i] = 0;
@@ -1014,7 +1041,7 @@ void System::wakeAndSleep()
     const double limit2 = sleep_.speed*sleep_.speed;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (p.asleep[i])
+        if (p.asleep[i] || p.isHalo(i))
         {
             continue;
         }
@@ -1063,6 +1090,10 @@ void System::listWoken(const std::vector<int>& woken)
     }
     auto addPair = [&](int i, int j, char reaction)
     {
+        if (haloPair(i, j))
+        {
+            return;
+        }
         listPair(i, j, reaction);
         recoverSpring(pairI_.size() - 1);
     };
@@ -1138,7 +1169,7 @@ std::size_t System::nAsleep() const
     }
     for (std::size_t i = 0; i < particles_.nLocal; ++i)
     {
-        n += particles_.asleep[i];
+        n += particles_.asleep[i] && !particles_.isHalo(i);
     }
     return n;
 }
@@ -1334,6 +1365,94 @@ void System::setPairSprings(const std::vector<PairSpring>& springs)
         }
     }
     forcesValid_ = false;
+}
+
+std::vector<System::PairSpring> System::springsOf
+(
+    const std::vector<char>& flagged
+) const
+{
+    const ParticleStore& p = particles_;
+    Label maxId = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        maxId = std::max(maxId, p.id[i]);
+    }
+    std::vector<char> flaggedId(maxId + 1, 0);
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        flaggedId[p.id[i]] = flagged[i];
+    }
+    auto involved = [&](const SpringKey& k)
+    {
+        return (k.a <= maxId && flaggedId[k.a]) || (k.b <= maxId && flaggedId[k.b]);
+    };
+    std::vector<PairSpring> springs;
+    auto add = [&](const SpringKey& k, const Vec3& spring)
+    {
+        springs.push_back({k.a, k.b, ImageShift(k.cx, k.cy, k.cz), spring});
+    };
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        const int row = p.springRow[i];
+        if (row < 0 || std::size_t(row) + 1 >= savedRowStart_.size())
+        {
+            continue;
+        }
+        for (int e = savedRowStart_[row]; e < savedRowStart_[row + 1]; ++e)
+        {
+            if (involved(savedSprings_[e].key))
+            {
+                add(savedSprings_[e].key, savedSprings_[e].spring);
+            }
+        }
+    }
+    for (const SpringTable* store : {&restartSprings_, &dormantSprings_})
+    {
+        store->forEach
+        (
+            [&](const SpringKey& k, const Vec3& spring)
+            {
+                if (involved(k))
+                {
+                    add(k, spring);
+                }
+            }
+        );
+    }
+    return springs;
+}
+
+void System::addSprings(const std::vector<PairSpring>& springs)
+{
+    ParticleStore& p = particles_;
+    const std::unordered_map<Label, int> index = localIndexOfId();
+    for (const PairSpring& s : springs)
+    {
+        const auto a = index.find(s.idA), b = index.find(s.idB);
+        if (a == index.end() || b == index.end())
+        {
+            continue;
+        }
+        const SpringKey key
+        {
+            s.idA, s.idB, s.relativeImage.x(), s.relativeImage.y(),
+            s.relativeImage.z()
+        };
+        const bool dormant = sleep_.enabled
+            && p.asleep[a->second] && p.asleep[b->second];
+        SpringTable& store = dormant ? dormantSprings_ : restartSprings_;
+        if (store.find(key))
+        {
+            continue;
+        }
+        store.set(key, s.tangentialOverlap);
+        if (dormant)
+        {
+            ++p.dormantContacts[a->second];
+            ++p.dormantContacts[b->second];
+        }
+    }
 }
 
 std::unordered_map<Label, int> System::localIndexOfId() const

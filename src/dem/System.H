@@ -71,6 +71,8 @@
 namespace dem
 {
 
+class Decomposition;
+
 struct SleepSettings
 {
     bool enabled = false;
@@ -131,6 +133,11 @@ public:
     const Vec3& gravity() const { return gravity_; }
     void setTime(double t, long steps) { time_ = t; stepCount_ = steps; }
 
+    // Runs this system as one rank of a decomposed DEM (Decomposition.H;
+    // null: alone). Steps are then collective.
+    void setDecomposition(Decomposition* d) { decomposition_ = d; }
+    Decomposition* decomposition() const { return decomposition_; }
+
     void setSleep(const SleepSettings& settings) { sleep_ = settings; }
     const SleepSettings& sleep() const { return sleep_; }
     std::size_t nAsleep() const;
@@ -190,6 +197,13 @@ public:
     std::vector<PairSpring> pairSprings() const;
     void setPairSprings(const std::vector<PairSpring>& springs);
 
+    // For the decomposition, while the list is down for a rebuild: the
+    // springs of every contact of a flagged local particle (by index), and
+    // springs brought from another rank for pairs of two local particles,
+    // those not known here already.
+    std::vector<PairSpring> springsOf(const std::vector<char>& flagged) const;
+    void addSprings(const std::vector<PairSpring>& springs);
+
     // Makes this instant a restart point: the springs go into the keyed
     // store and the next step starts from a fresh neighbour list, exactly
     // as a run restarted from what is written now does. With the forces of
@@ -213,6 +227,7 @@ private:
     Vec3 gravity_;
     double timeStep_;
     double skin_;
+    Decomposition* decomposition_ = nullptr;
 
     ParticleStore particles_;
     double time_ = 0;
@@ -315,7 +330,16 @@ private:
     std::vector<char> touching_;        // local: had a contact this step
     std::vector<int> wakeRequests_;     // local indices
 
+    // Over all ranks of a decomposed run.
     double maxRadius() const;
+    bool anyRank(bool flag) const;
+    // Whether pair (i, j) joins two halo copies (or their ghosts), which no
+    // rank needs listed here.
+    bool haloPair(int i, int j) const
+    {
+        return particles_.isHalo(ownerIndex(i))
+            && particles_.isHalo(ownerIndex(j));
+    }
     void updateAxisCore(double rMax);
     int wallMaterial(int wall, int particleMaterial) const
     {

@@ -18,10 +18,7 @@ const int nSectors = 8;
 
 PeriodicBoundary sector()
 {
-    return PeriodicBoundary::rotational
-    (
-        Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), nSectors
-    );
+    return test::eighthSector();
 }
 
 Vec3 atAzimuth(double rho, double phi, double z)
@@ -75,22 +72,6 @@ System seamCollision(double phiMeet, double skinFactor, double rolling)
     return system;
 }
 
-// DRI in a sector of radius R with a steel floor and wall, under gravity,
-// at 20% of the Rayleigh time of 5 mm spheres, skin 1.25 mm.
-System walledSector(double R)
-{
-    const Material p = test::dri(), w = test::steel();
-    WallSet walls = test::floorOnly(1);
-    walls.addCylinder
-    (
-        {Vec3::Zero(), Vec3::UnitZ(), R, -0.01, 1.0, true}, 1, "wall"
-    );
-    return System
-    (
-        test::particleAndWall(p, w), std::move(walls), sector(),
-        Vec3(0, 0, -9.81), 0.2*test::rayleighTime(p, 0.0025), 0.00125
-    );
-}
 
 // Every touching pair, over all periodic images, with at least one awake
 // particle, against the neighbour list: counts of live contacts, those not
@@ -340,7 +321,7 @@ TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
     // middle, and the particles fill the bins next to the seams as densely
     // as the middle, within the statistical scatter of a random packing
     // (20%).
-    System system = walledSector(0.1);
+    System system = test::walledSector(0.1);
     InsertionRegion region;
     region.lower = Vec3(0, 0, 0.01);
     region.upper = Vec3(0.1, 0.0707, 0.08);
@@ -445,7 +426,7 @@ TEST(RotationalPeriodic, everyLiveContactListedOnceWhileFastSpheresCrossTheSeam)
     // fast spheres falls along both faces of the sector, crossing them as
     // it falls, onto a sleeping bed; every touching pair with an awake
     // particle is listed, and none twice.
-    System system = walledSector(0.08);
+    System system = test::walledSector(0.08);
     SleepSettings sleep;
     sleep.enabled = true;
     sleep.speed = 1e-3;

@@ -152,7 +152,7 @@ TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
     }
 
     Simulation restarted = charging(0.5, 0.1, 0.2);
-    restarted.readState(file);
+    restarted.readState({file});
     for (long s = 0; s < n; ++s)
     {
         restarted.step();
@@ -469,7 +469,7 @@ TEST(Sleeping, stateWrittenAsleepRunsAwakeWithSleepingOff)
     ASSERT_GT(sleeping.system().nAsleep(), 0.9*sleeping.system().particles().nLocal);
     sleeping.writeState(file);
     Simulation awake = heapPour(false);
-    awake.readState(file);
+    awake.readState({file});
     std::remove(file.c_str());
     const ParticleStore& p = awake.system().particles();
     std::size_t flagged = 0;
@@ -515,7 +515,7 @@ TEST(Sleeping, restartIsBitwiseWithSleepingParticles)
         continuous.step();
     }
     Simulation restarted = heapPour(true);
-    restarted.readState(file);
+    restarted.readState({file});
     for (long s = 0; s < n; ++s)
     {
         restarted.step();

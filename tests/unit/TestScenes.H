@@ -67,5 +67,31 @@ inline WallSet floorOnly(int material)
     return walls;
 }
 
+// A 45° sector about the z axis, from the x axis.
+inline PeriodicBoundary eighthSector()
+{
+    return PeriodicBoundary::rotational
+    (
+        Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 8
+    );
+}
+
+// DRI in a 45° sector of radius R with a steel floor and wall, under
+// gravity, at 20% of the Rayleigh time of 5 mm spheres, skin 1.25 mm.
+inline System walledSector(double R)
+{
+    const Material p = dri(), w = steel();
+    WallSet walls = floorOnly(1);
+    walls.addCylinder
+    (
+        {Vec3::Zero(), Vec3::UnitZ(), R, -0.01, 1.0, true}, 1, "wall"
+    );
+    return System
+    (
+        particleAndWall(p, w), std::move(walls), eighthSector(),
+        Vec3(0, 0, -9.81), 0.2*rayleighTime(p, 0.0025), 0.00125
+    );
+}
+
 } // namespace test
 } // namespace dem

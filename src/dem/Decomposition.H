@@ -1,0 +1,145 @@
+// A DEM decomposed over ranks (SPEC §1, parallel runs).
+//
+// Ownership: each rank owns the particles whose centre lies in its part of
+// the domain (Partition; for the OpenFOAM solvers the cells of its piece of
+// the decomposed mesh, so a particle's voidage and drag stay on the rank
+// that integrates it). A particle that no part holds (outside the mesh)
+// stays with the rank that has it. Ownership is settled at every neighbour
+// list rebuild, which all ranks make together: a particle that has left its
+// owner's part migrates, with its whole state and its contact springs.
+//
+// Halo: at the same time every rank receives copies of the particles other
+// ranks own within the halo width of its own ones, directly or through a
+// periodic image (the rank then makes the periodic ghosts of its halo
+// copies itself, so processor and cyclic boundaries combine). The width is
+// 2 rMax + 2 aMax, aMax the largest reach of the neighbour list (one cell):
+// every partner the list can pair with an owned particle before the next
+// rebuild. Each rank lists the pairs of its owned particles with every
+// partner, halo copies included, and applies their forces to its own
+// particle only; pairs of two halo copies are not listed. A contact across
+// ranks is so evaluated on both sides from the same states, and each
+// owned particle sees exactly the contacts it has in a serial run: the
+// trajectories equal the serial ones up to the order of summation.
+//
+// Halo states are sent each step after the drift (position, velocity, spin,
+// sleep flag), so a copy always equals its owner when forces are computed;
+// a copy its owner woke gets its dormant contacts listed (System). Springs
+// travel with the particles, keyed by the two ids and the periodic image
+// (System::springsOf, addSprings), so a contact keeps its history through
+// migration and through a partner's arrival in the halo.
+//
+// Partition scheme chosen over a geometric one of the DEM's own: it maps
+// onto whatever decomposition decomposePar made (METIS included), and the
+// coupling then needs no communication of particles.
+#pragma once
+
+#include "Communicator.H"
+#include "ParticleStore.H"
+#include "System.H"
+#include "Types.H"
+
+#include <vector>
+
+namespace dem
+{
+
+// The part of the domain this rank owns. Parts of different ranks must not
+// overlap; a point on a shared face may be claimed by both (the lower rank
+// takes it).
+class Partition
+{
+public:
+    virtual ~Partition() = default;
+
+    // Whether this rank's part holds x, the centre of particle `id` (the id
+    // lets a search start from where the particle was last found).
+    virtual bool contains(const Vec3& x, Label id) = 0;
+};
+
+struct Obstacle
+{
+    Vec3 position;
+    double radius;
+};
+
+class Decomposition
+{
+public:
+    Decomposition(Communicator& communicator, Partition& partition);
+
+    Communicator& communicator() { return comm_; }
+    int rank() const { return comm_.rank(); }
+    int nRanks() const { return comm_.size(); }
+
+    // All ranks hold the same particles (one state file read by all): each
+    // keeps those its part holds; rank 0 keeps those no part holds.
+    void distribute(System& system);
+
+    // At a rebuild, after the owned particles are wrapped into the domain:
+    // migrates particles that left this rank's part and makes the halo
+    // anew.
+    void exchange(System& system, double haloWidth);
+
+    // After the rebuild has (re)sorted the particles: the order in which
+    // halo states go out and come in each step (by id on both sides).
+    void indexHalo(const ParticleStore& p);
+
+    // After the drift: owners' states to their halo copies. Appends the
+    // halo copies whose owners woke them since the last call.
+    void updateHalo(ParticleStore& p, std::vector<int>& woken);
+
+    // The owned particles of all ranks whose centre, or a periodic image
+    // of it, lies in the box (for insertion, which must see them all).
+    std::vector<Obstacle> ownedNear
+    (
+        const System& system,
+        const Vec3& lower,
+        const Vec3& upper
+    );
+
+    // Halo copies held here, for the log.
+    std::size_t nHalo() const { return nHalo_; }
+    long nMigrated() const { return nMigrated_; }
+
+private:
+    Communicator& comm_;
+    Partition& partition_;
+
+    std::vector<std::vector<Label>> exportIds_;     // per rank, sorted
+    std::vector<std::vector<int>> exportIndex_;
+    std::vector<std::vector<int>> importIndex_;
+    // Springs of particles distribute removed, until the first exchange.
+    std::vector<System::PairSpring> held_;
+    std::size_t nHalo_ = 0;
+    long nMigrated_ = 0;
+
+    // For this rank's candidates: the lowest rank whose part holds each,
+    // or -1.
+    std::vector<int> claim
+    (
+        const std::vector<Vec3>& position,
+        const std::vector<Label>& id
+    );
+
+    // Sends outgoing[r] (local indices) with their springs to rank r (the
+    // springs this rank holds, and those in `arrived` from an earlier
+    // transfer of this exchange). With move the particles leave this rank
+    // and arrive owned; without, they stay and arrive as halo copies. The
+    // springs that come in are appended to `arrived`.
+    void transfer
+    (
+        System& system,
+        const std::vector<std::vector<std::size_t>>& outgoing,
+        bool move,
+        std::vector<System::PairSpring>& arrived
+    );
+
+    // Owned particles within reach of each other rank's owned ones.
+    std::vector<std::vector<std::size_t>> haloExports
+    (
+        const System& system,
+        double haloWidth
+    );
+};
+
+} // namespace dem

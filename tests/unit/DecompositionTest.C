@@ -1,0 +1,354 @@
+// The decomposed DEM (Decomposition.H) against the same run on one rank:
+// a pour into a walled 45° sector, cut in two halves by azimuth, so the
+// particles cross the processor cut and both cyclic faces while they fall,
+// collide and settle. The ranks are threads here (ThreadCommunicator); the
+// OpenFOAM solvers run the same code over MPI.
+//
+// Checked: every particle of the serial run exists on exactly one rank
+// (ids unique), the ledger is exact, as many sleep, and positions and
+// velocities equal the serial ones to round-off growth: 1e-9 m and
+// 1e-7 m/s (measured 5e-14 m and 6e-11 m/s after 2000 steps of the pour,
+// 4e-14 m and 3e-11 m/s after 1500 steps of the woken bed). The sums of
+// contact forces are taken in another order, and a dense pour amplifies
+// round-off about tenfold every 250 steps, so the runs are kept short;
+// a lost spring or contact shows as 1e-5 m or more within 50 steps.
+#include "Decomposition.H"
+#include "Simulation.H"
+#include "TestScenes.H"
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
+using namespace dem;
+
+namespace
+{
+
+// Shared mailboxes and a barrier for the ranks of one test.
+struct Hub
+{
+    explicit Hub(int n)
+    :
+        nRanks(n),
+        mail(n, std::vector<Bytes>(n)),
+        values(n)
+    {}
+
+    const int nRanks;
+    std::vector<std::vector<Bytes>> mail;       // [from][to]
+    std::vector<std::vector<double>> values;
+    std::mutex mutex;
+    std::condition_variable released;
+    int arrived = 0;
+    long generation = 0;
+
+    void barrier()
+    {
+        std::unique_lock<std::mutex> lock(mutex);
+        const long mine = generation;
+        if (++arrived == nRanks)
+        {
+            arrived = 0;
+            ++generation;
+            released.notify_all();
+            return;
+        }
+        released.wait(lock, [&] { return generation != mine; });
+    }
+};
+
+class ThreadCommunicator : public Communicator
+{
+public:
+    ThreadCommunicator(Hub& hub, int rank) : hub_(hub), rank_(rank) {}
+
+    int rank() const override { return rank_; }
+    int size() const override { return hub_.nRanks; }
+
+    std::vector<Bytes> allToAll(const std::vector<Bytes>& send) override
+    {
+        for (int r = 0; r < size(); ++r)
+        {
+            hub_.mail[rank_][r] = r == rank_ ? Bytes() : send[r];
+        }
+        hub_.barrier();
+        std::vector<Bytes> received(size());
+        for (int r = 0; r < size(); ++r)
+        {
+            received[r] = hub_.mail[r][rank_];
+        }
+        hub_.barrier();
+        return received;
+    }
+
+    std::vector<Bytes> allGather(const Bytes& mine) override
+    {
+        hub_.mail[rank_][0] = mine;
+        hub_.barrier();
+        std::vector<Bytes> all(size());
+        for (int r = 0; r < size(); ++r)
+        {
+            all[r] = hub_.mail[r][0];
+        }
+        hub_.barrier();
+        return all;
+    }
+
+    void sum(std::vector<double>& v) override { reduce(v, false); }
+    void max(std::vector<double>& v) override { reduce(v, true); }
+
+private:
+    Hub& hub_;
+    const int rank_;
+
+    void reduce(std::vector<double>& v, bool takeMax)
+    {
+        hub_.values[rank_] = v;
+        hub_.barrier();
+        for (std::size_t k = 0; k < v.size(); ++k)
+        {
+            v[k] = hub_.values[0][k];
+            for (int r = 1; r < size(); ++r)
+            {
+                const double x = hub_.values[r][k];
+                v[k] = takeMax ? std::max(v[k], x) : v[k] + x;
+            }
+        }
+        hub_.barrier();
+    }
+};
+
+// Rank 0 owns the first half of the sector's angle, rank 1 the rest.
+class HalfSector : public Partition
+{
+public:
+    explicit HalfSector(int rank) : rank_(rank) {}
+
+    bool contains(const Vec3& x, Label) override
+    {
+        return (std::atan2(x.y(), x.x()) < M_PI/8) == (rank_ == 0);
+    }
+
+private:
+    const int rank_;
+};
+
+struct State
+{
+    Vec3 x, v, omega;
+};
+
+Simulation pour(bool sleeping)
+{
+    System system = test::walledSector(0.1);
+    if (sleeping)
+    {
+        system.setSleep({true, 5e-3, 100, 2e-2});
+    }
+    InsertionRegion region;
+    region.lower = Vec3(0, 0, 0.01);
+    region.upper = Vec3(0.1, 0.0707, 0.06);
+    std::vector<SizeClass> mix =
+    {
+        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
+        {"d11", 0.011, 1.0/3, 0}
+    };
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region, mix, 0.3/0.05, 0.0, 0.05, Vec3(0, 0, -0.5), 7
+    );
+    return Simulation
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
+    );
+}
+
+std::map<Label, State> owned(const ParticleStore& p)
+{
+    std::map<Label, State> states;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (!p.isHalo(i))
+        {
+            states[p.id[i]] = {p.position[i], p.velocity[i], p.angularVelocity[i]};
+        }
+    }
+    return states;
+}
+
+struct RunResult
+{
+    std::map<Label, State> states;
+    std::size_t duplicates = 0;
+    long ledgerImbalance = 0;
+    long presentCount = 0;
+    long migrated = 0;
+    std::size_t halo = 0;
+    std::size_t asleep = 0;
+};
+
+// Spheres thrown onto the settled bed, waking it across the cut and the
+// cyclic faces.
+void throwSpheres(System& system)
+{
+    for (int k = 0; k < 6; ++k)
+    {
+        const double phi = (k % 3)*M_PI/8 + 0.01, rho = 0.03 + 0.012*k;
+        system.addParticle
+        (
+            100000 + k, Vec3(rho*std::cos(phi), rho*std::sin(phi), 0.05),
+            Vec3(0, 0, -1.5), Vec3::Zero(), 0.004, 0, 1
+        );
+    }
+}
+
+// The pour, or from a state file with spheres thrown onto it.
+void start(Simulation& sim, const std::string& stateFile, bool adds)
+{
+    if (stateFile.empty())
+    {
+        return;
+    }
+    sim.readState({stateFile});
+    sim.distribute();
+    if (adds)
+    {
+        throwSpheres(sim.system());
+    }
+}
+
+RunResult runSerial(bool sleeping, long steps, const std::string& stateFile)
+{
+    Simulation sim = pour(sleeping);
+    start(sim, stateFile, true);
+    for (long n = 0; n < steps; ++n)
+    {
+        sim.step();
+    }
+    RunResult result;
+    result.states = owned(sim.system().particles());
+    result.ledgerImbalance = sim.ledger().countImbalance();
+    result.presentCount = sim.ledger().presentCount;
+    result.asleep = sim.system().nAsleep();
+    return result;
+}
+
+RunResult runTwoRanks(bool sleeping, long steps, const std::string& stateFile)
+{
+    Hub hub(2);
+    std::vector<std::map<Label, State>> parts(2);
+    std::vector<RunResult> results(2);
+    std::vector<std::thread> threads;
+    for (int rank = 0; rank < 2; ++rank)
+    {
+        threads.emplace_back([&, rank]
+        {
+            ThreadCommunicator comm(hub, rank);
+            HalfSector part(rank);
+            Decomposition decomposition(comm, part);
+            Simulation sim = pour(sleeping);
+            sim.system().setDecomposition(&decomposition);
+            start(sim, stateFile, rank == 0);
+            for (long n = 0; n < steps; ++n)
+            {
+                sim.step();
+            }
+            const MassLedger ledger = sim.ledger();
+            parts[rank] = owned(sim.system().particles());
+            results[rank].ledgerImbalance = ledger.countImbalance();
+            results[rank].presentCount = ledger.presentCount;
+            results[rank].migrated = decomposition.nMigrated();
+            results[rank].halo = decomposition.nHalo();
+            results[rank].asleep = sim.system().nAsleep();
+        });
+    }
+    for (std::thread& t : threads)
+    {
+        t.join();
+    }
+    RunResult merged = results[0];
+    merged.migrated += results[1].migrated;
+    merged.halo += results[1].halo;
+    merged.asleep += results[1].asleep;
+    for (const auto& part : parts)
+    {
+        for (const auto& entry : part)
+        {
+            merged.duplicates += !merged.states.insert(entry).second;
+        }
+    }
+    EXPECT_EQ(results[0].presentCount, results[1].presentCount);
+    EXPECT_EQ(results[0].ledgerImbalance, results[1].ledgerImbalance);
+    return merged;
+}
+
+void compare(bool sleeping, long steps, const std::string& stateFile = "")
+{
+    const RunResult serial = runSerial(sleeping, steps, stateFile);
+    const RunResult split = runTwoRanks(sleeping, steps, stateFile);
+
+    ASSERT_GT(serial.states.size(), 500u);
+    EXPECT_EQ(split.duplicates, 0u);
+    // The thrown spheres come from no inserter: the ledger misses them.
+    const long thrown = stateFile.empty() ? 0 : 6;
+    EXPECT_EQ(serial.ledgerImbalance, -thrown);
+    EXPECT_EQ(split.ledgerImbalance, -thrown);
+    EXPECT_EQ(split.presentCount, long(serial.states.size()));
+    ASSERT_EQ(split.states.size(), serial.states.size());
+    EXPECT_GT(split.migrated, 0);       // the cut was crossed
+    EXPECT_GT(split.halo, 10u);
+
+    double dx = 0, dv = 0;
+    int crossedFaces = 0;
+    for (const auto& entry : serial.states)
+    {
+        const auto found = split.states.find(entry.first);
+        ASSERT_NE(found, split.states.end()) << "particle " << entry.first;
+        dx = std::max(dx, (found->second.x - entry.second.x).norm());
+        dv = std::max(dv, (found->second.v - entry.second.v).norm());
+        crossedFaces += std::atan2(entry.second.x.y(), entry.second.x.x()) < 0.02;
+    }
+    std::printf
+    (
+        "%zu particles (%zu / %zu asleep), %ld migrations, %zu halo copies "
+        "at the end: max |dx| %.3g m, max |dv| %.3g m/s\n",
+        serial.states.size(), serial.asleep, split.asleep, split.migrated,
+        split.halo, dx, dv
+    );
+    EXPECT_EQ(split.asleep, serial.asleep);
+    EXPECT_LT(dx, 1e-9);
+    EXPECT_LT(dv, 1e-7);
+    EXPECT_GT(crossedFaces, 0);
+}
+
+} // namespace
+
+TEST(Decomposition, twoRanksFollowTheSerialPourAcrossCutAndCyclicFaces)
+{
+    compare(false, 2000);
+}
+
+// A bed poured and settled in one run, asleep, read by both ranks, then
+// woken by spheres thrown onto it: sleeping, waking and dormant contacts
+// across the cut.
+TEST(Decomposition, twoRanksFollowASleepingBedWokenAcrossTheCut)
+{
+    const std::string file = "decompositionTest.demState";
+    {
+        Simulation sim = pour(true);
+        for (long n = 0; n < 12000; ++n)
+        {
+            sim.step();
+        }
+        ASSERT_GT(sim.system().nAsleep(), 500u);
+        sim.writeState(file);
+    }
+    compare(true, 1500, file);
+    std::remove(file.c_str());
+}
