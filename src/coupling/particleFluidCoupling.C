@@ -2,7 +2,7 @@
 
 #include "fvm.H"
 #include "fvMatrices.H"
-#include "cyclicPolyPatch.H"
+#include "syncTools.H"
 #include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
 
@@ -216,10 +216,11 @@ void particleFluidCoupling::locate(const dem::System& dem)
     {
         Eigen::Matrix3d rotation;
         const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
-        const label celli = cells_.find(p.id[i], x);
+        // A halo copy (parallel runs) is mapped by its owner.
+        const label celli = p.isHalo(i) ? -2 : cells_.find(p.id[i], x);
         if (celli < 0)
         {
-            ++nOutside_;
+            nOutside_ += celli == -1;
             pairStart_.push_back(label(pairCell_.size()));
             continue;
         }
@@ -277,6 +278,11 @@ void particleFluidCoupling::locate(const dem::System& dem)
         pairStart_.push_back(label(pairCell_.size()));
     }
     cells_.endPass();
+    reduce(nMapped_, sumOp<label>());
+    reduce(nOutside_, sumOp<label>());
+    reduce(nLarger_, sumOp<label>());
+    reduce(largestDiameter_, maxOp<scalar>());
+    reduce(smallestCell_, minOp<scalar>());
 
     if (nLarger_ > 0 && !warnedLarger_)
     {
@@ -296,45 +302,54 @@ void particleFluidCoupling::locate(const dem::System& dem)
 
 void particleFluidCoupling::smooth(scalarField& alpha) const
 {
+    if (smoothingPasses_ == 0)
+    {
+        return;
+    }
     const scalarField& volume = mesh_.V();
     const labelUList& owner = mesh_.owner();
     const labelUList& neighbour = mesh_.neighbour();
     const cellList& cells = mesh_.cells();
 
-    // Exchange capacity of each face pair (P, N)
-    auto capacity = [&](label a, label b)
+    // A face passes solid at the capacity of the smaller of its two cells'
+    // shares, V/(2 nFaces). A coupled boundary face (cyclic, processor)
+    // is seen from both sides, each side taking its own share of the same
+    // exchange, so the solid moved balances across processors too.
+    scalarField share(volume.size());
+    forAll(share, celli)
     {
-        return min
-        (
-            volume[a]/(2*cells[a].size()), volume[b]/(2*cells[b].size())
-        );
-    };
+        share[celli] = volume[celli]/(2*cells[celli].size());
+    }
+    const label nInternal = mesh_.nInternalFaces();
+    scalarList neighbourShare;
+    syncTools::swapBoundaryCellList(mesh_, share, neighbourShare);
 
     for (label pass = 0; pass < smoothingPasses_; ++pass)
     {
         scalarField solidChange(alpha.size(), Zero);
-        auto exchange = [&](label a, label b)
-        {
-            const scalar moved = capacity(a, b)*(alpha[b] - alpha[a]);
-            solidChange[a] += moved;
-            solidChange[b] -= moved;
-        };
         forAll(neighbour, facei)
         {
-            exchange(owner[facei], neighbour[facei]);
+            const label a = owner[facei], b = neighbour[facei];
+            const scalar moved =
+                min(share[a], share[b])*(alpha[b] - alpha[a]);
+            solidChange[a] += moved;
+            solidChange[b] -= moved;
         }
-        // Cyclic neighbours, each pair of faces once (from the owner side)
+        scalarList neighbourAlpha;
+        syncTools::swapBoundaryCellList(mesh_, alpha, neighbourAlpha);
         for (const polyPatch& patch : mesh_.boundaryMesh())
         {
-            const cyclicPolyPatch* cyclic = isA<cyclicPolyPatch>(patch);
-            if (cyclic && cyclic->owner())
+            if (!patch.coupled())
             {
-                const labelUList& a = cyclic->faceCells();
-                const labelUList& b = cyclic->neighbPatch().faceCells();
-                forAll(a, k)
-                {
-                    exchange(a[k], b[k]);
-                }
+                continue;
+            }
+            const labelUList& faceCells = patch.faceCells();
+            forAll(faceCells, k)
+            {
+                const label a = faceCells[k];
+                const label bFace = patch.start() + k - nInternal;
+                solidChange[a] += min(share[a], neighbourShare[bFace])
+                   *(neighbourAlpha[bFace] - alpha[a]);
             }
         }
         alpha += solidChange/volume;
@@ -372,6 +387,7 @@ void particleFluidCoupling::map
         }
     }
 
+    reduce(particleVolume_, sumOp<scalar>());
     scalarField alpha(solid/volume);
     pressureVoidage_.primitiveFieldRef() = 1 - alpha;
     smooth(alpha);
@@ -394,6 +410,8 @@ void particleFluidCoupling::map
             eps[celli] = minVoidage_;
         }
     }
+    reduce(nClamped_, sumOp<label>());
+    reduce(clampedVolume_, sumOp<scalar>());
     ++nMappings_;
     if (nClamped_ > 0)
     {
@@ -469,6 +487,8 @@ void particleFluidCoupling::map
             particleVelocity[c] += pairWeight_[k]*particleVolume[i]*v;
         }
     }
+    // The same on every processor: it sets the checks of the CFD step.
+    reduce(minRelaxationTime_, minOp<scalar>());
     forAll(coefficient, celli)
     {
         coefficient[celli] /= volume[celli];
@@ -537,6 +557,7 @@ void particleFluidCoupling::setParticleForces
         }
         p.externalForce[i] = force;
     }
+    reduce(momentumToParticles_, sumOp<vector>());
 
     // Gas side: the drag source and the reaction to the pressure-gradient
     // force ((1 - pressureVoidage) grad(p) of its pressure term), N

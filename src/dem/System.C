@@ -342,8 +342,12 @@ void System::rebuild()
     contactRange_ = 2*rMax + skin_;
     if (decomposition_)
     {
-        // The reach is at most one cell (chooseReach).
+        // The reach is at most one cell (chooseReach). The loads of the
+        // owned particles stay valid (migrants bring theirs): the exchange
+        // must not make a run recompute forces a serial one would not.
+        const bool forcesWereValid = forcesValid_;
         decomposition_->exchange(*this, 2*rMax + 2*contactRange_);
+        forcesValid_ = forcesWereValid;
     }
     if (stepCount_ >= nextSortStep_)
     {

@@ -152,7 +152,25 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh)
     {
         cloud_.reset(new demCloud(*mesh, "particles"));
     }
+    if (Pstream::parRun())
+    {
+        if (!mesh)
+        {
+            FatalErrorInFunction
+                << "a parallel DEM run needs the decomposed mesh"
+                << " (processorN/constant/polyMesh): its particles are"
+                << " owned by the processor whose cells hold them"
+                << exit(FatalError);
+        }
+        communicator_.reset(new pstreamCommunicator());
+        partition_.reset(new meshPartition(*mesh));
+        decomposition_.reset
+        (
+            new dem::Decomposition(*communicator_, *partition_)
+        );
+    }
     read();
+    simulation_->system().setDecomposition(decomposition_.get());
     restart();
     lastReport_.time = simulation_->system().time();
     lastReport_.steps = simulation_->system().stepCount();
@@ -545,19 +563,65 @@ void demCase::read()
 }
 
 
+std::vector<std::string> demCase::stateFiles(bool& whole) const
+{
+    whole = false;
+    const fileName own = runTime_.timePath()/"demState";
+    if (isFile(own))
+    {
+        return {own};
+    }
+    if (Pstream::parRun())
+    {
+        const fileName global =
+            runTime_.rootPath()/runTime_.globalCaseName()
+           /runTime_.timeName()/"demState";
+        whole = true;
+        return isFile(global) ? std::vector<std::string>{global}
+          : std::vector<std::string>();
+    }
+    std::vector<std::string> parts;
+    for (label proc = 0; ; ++proc)
+    {
+        const fileName part =
+            runTime_.path()/("processor" + Foam::name(proc))
+           /runTime_.timeName()/"demState";
+        if (!isFile(part))
+        {
+            break;
+        }
+        parts.push_back(part);
+    }
+    return parts;
+}
+
+
 void demCase::restart()
 {
-    const fileName state = runTime_.timePath()/"demState";
-    if (isFile(state))
+    bool whole = false;
+    const std::vector<std::string> states = stateFiles(whole);
+    if (!states.empty())
     {
         checked
         (
             properties_,
-            [&]() { simulation_->readState(state); return 0; }
+            [&]() { simulation_->readState(states); return 0; }
         );
-        Info<< "DEM: restarted from " << state << " ("
-            << simulation_->system().particles().nLocal << " particles)"
-            << endl;
+        if (whole)
+        {
+            simulation_->distribute();
+        }
+        Info<< "DEM: restarted from " << states.front().c_str();
+        if (states.size() > 1)
+        {
+            Info<< " and " << label(states.size() - 1)
+                << " more processors' files";
+        }
+        Info<< " (" << returnReduce
+            (
+                label(simulation_->system().particles().nOwned()), sumOp<label>()
+            )
+            << " particles)" << endl;
         return;
     }
     const dictionary& dict = properties_;
@@ -567,7 +631,7 @@ void demCase::restart()
         initial.expand();
         if (!initial.isAbsolute())
         {
-            initial = runTime_.path()/initial;
+            initial = runTime_.rootPath()/runTime_.globalCaseName()/initial;
         }
         if (!isFile(initial))
         {
@@ -579,14 +643,19 @@ void demCase::restart()
         checked
         (
             dict,
-            [&]() { simulation_->readParticles(initial); return 0; }
+            [&]() { simulation_->readParticles({initial}); return 0; }
         );
+        simulation_->distribute();
         simulation_->resetClock(runTime_.value());
         // (A run without sleep starts the particles of one that slept
         // awake: Simulation::readParticles.)
         Info<< "DEM: initial particles from " << initial << " ("
-            << simulation_->system().particles().nLocal << " particles)"
-            << endl;
+            << returnReduce
+               (
+                   label(simulation_->system().particles().nOwned()),
+                   sumOp<label>()
+               )
+            << " particles)" << endl;
     }
     simulation_->setInitialFromPresent();
 }
@@ -631,7 +700,8 @@ void demCase::write() const
     }
     if (cloud_)
     {
-        const label outside = cloud_->write(simulation_->system());
+        const label outside =
+            returnReduce(cloud_->write(simulation_->system()), sumOp<label>());
         if (outside > 0)
         {
             Info<< "DEM: " << outside << " particles outside the mesh are"
@@ -681,8 +751,12 @@ void demCase::report(Ostream& os) const
 
     std::ostringstream line;
     line.precision(4);
+    // Summed over the processors of a parallel run
+    const label nAsleep = returnReduce(label(system.nAsleep()), sumOp<label>());
+    const scalar kineticEnergy =
+        returnReduce(system.particles().kineticEnergy(), sumOp<scalar>());
     line<< "DEM: t = " << system.time() << " s, particles "
-        << system.particles().nLocal << " (" << system.nAsleep()
+        << ledger.presentCount << " (" << nAsleep
         << " asleep), " << stepsPerSecond
         << " steps/s";
     if (rebuilds > 0)
@@ -691,7 +765,7 @@ void demCase::report(Ostream& os) const
     }
     line<< ", dt = " << 100*dt/rayleighTime_ << "% T_R = "
         << 100*dt/contactTime_ << "% t_c(" << impactSpeed_ << " m/s), KE "
-        << system.particles().kineticEnergy() << " J, ledger "
+        << kineticEnergy << " J, ledger "
         << ledger.initialCount << " + " << ledger.insertedCount << " = "
         << ledger.presentCount << " + " << ledger.removedCount
         << (ledger.countImbalance() == 0 ? " ok" : " LOST")
@@ -761,9 +835,10 @@ void demCase::runAlone(Time& runTime)
             write();
             runTime.write();
         }
-        reported =
-            runTime.writeTime()
-         || runTime.elapsedClockTime() - lastReport >= reportSeconds;
+        // (the master's clock decides: a report is collective)
+        bool due = runTime.elapsedClockTime() - lastReport >= reportSeconds;
+        Pstream::scatter(due);
+        reported = runTime.writeTime() || due;
         if (reported)
         {
             report(Info);

@@ -7,13 +7,24 @@ Description
     and the domain; results go into the time folders (demState for exact
     restarts, particles.vtp for ParaView, and, given the case's mesh, the
     OpenFOAM cloud lagrangian/particles for paraFoam and foamToVTK) with
-    particles.pvd at the case root listing the .vtp series. Used by burdenDemFoam (DEM only) and, with the gas,
-    by the coupled solver: both advance it with evolveTo() between their
+    particles.pvd at the case root listing the .vtp series. Used by
+    burdenDemFoam (DEM only) and, with the gas, by the coupled solver: both advance it with evolveTo() between their
     own time steps.
 
     Bad input stops with a FatalIOError naming the file, the entry and the
     allowed range. A run started from a written time (startFrom
     latestTime) continues exactly from that time's demState.
+
+    Parallel (-parallel, on the decomposed mesh): the DEM is decomposed as
+    the mesh is (parallelDem.H, src/dem/Decomposition.H). Each processor
+    writes processorN/<time>/demState with the particles it owns; a run
+    finds its state there, or else in the undecomposed case's <time>
+    folder (a serial state continued in parallel: every processor reads it
+    and keeps its own particles). A serial run with no <time>/demState of
+    its own merges the processors' files (a parallel state continued in
+    serial). decomposePar and reconstructPar carry the cloud
+    lagrangian/particles, and the solvers the demState files, so a burden
+    moves between serial and parallel runs without a converter.
 
 \*---------------------------------------------------------------------------*/
 
@@ -25,6 +36,7 @@ Description
 
 #include "Simulation.H"
 #include "demCloud.H"
+#include "parallelDem.H"
 
 #include <chrono>
 #include <memory>
@@ -42,6 +54,11 @@ class demCase
     bool writeVtk_;
     std::unique_ptr<demCloud> cloud_;
 
+    // Parallel runs only
+    std::unique_ptr<pstreamCommunicator> communicator_;
+    std::unique_ptr<meshPartition> partition_;
+    std::unique_ptr<dem::Decomposition> decomposition_;
+
     // Log and progress
     double rayleighTime_;
     double contactTime_;
@@ -53,6 +70,10 @@ class demCase
     void read();
     void setTimeStep();
     void restart();
+    //- The state files of the current time: this processor's, or the
+    //  undecomposed case's (whole: to distribute), or in a serial run the
+    //  processors' ones.
+    std::vector<std::string> stateFiles(bool& whole) const;
     void updatePvd() const;
 
 public:

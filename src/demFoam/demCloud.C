@@ -30,6 +30,10 @@ label demCloud::write(const dem::System& system) const
     label outside = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (p.isHalo(i))
+        {
+            continue;       // its owner writes it
+        }
         Eigen::Matrix3d rotation;
         const dem::Vec3 x = periodic.wrappedPoint(p.position[i], rotation);
         const label celli = cells_.find(p.id[i], x);

@@ -30,7 +30,6 @@ int main(int argc, char *argv[])
     (
         "DEM-only run of a burdenFoam case (constant/demProperties)"
     );
-    argList::noParallel();
     #include "setRootCase.H"
     #include "createTime.H"
 

@@ -166,7 +166,7 @@ label nNonFiniteParticles(const dem::System& system)
             ++n;
         }
     }
-    return n;
+    return returnReduce(n, sumOp<label>());
 }
 
 } // namespace
@@ -178,7 +178,6 @@ int main(int argc, char *argv[])
     (
         "Coupled CFD-DEM (VANS gas + in-tree DEM) of a burdenFoam case"
     );
-    argList::noParallel();
     #include "setRootCase.H"
     #include "createTime.H"
 
