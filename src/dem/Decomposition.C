@@ -88,7 +88,7 @@ void Decomposition::distribute(System& system)
     }
     // Their contacts with particles kept here come back with the halo.
     held_ = system.springsOf(leaves);
-    system.removeParticles(others);
+    system.removeParticles(others, true);
 }
 
 std::vector<int> Decomposition::claim
@@ -198,7 +198,7 @@ void Decomposition::transfer
     }
     if (move)
     {
-        system.removeParticles(leaving);
+        system.removeParticles(leaving, true);    // they bring their loads
         nMigrated_ += long(leaving.size());
     }
     const std::vector<Bytes> received = comm_.allToAll(send);
@@ -328,7 +328,7 @@ void Decomposition::exchange(System& system, double haloWidth)
     }
     const std::vector<System::PairSpring> ofHalo = system.springsOf(isHalo);
     arrived.insert(arrived.end(), ofHalo.begin(), ofHalo.end());
-    system.removeParticles(halo);
+    system.removeParticles(halo, true);
 
     // Particles that left this rank's part go to the rank that holds them.
     std::vector<Vec3> position;

@@ -110,7 +110,7 @@ void System::addParticle
     forcesValid_ = false;
 }
 
-void System::removeParticles(std::vector<std::size_t> indices)
+void System::removeParticles(std::vector<std::size_t> indices, bool keepLoads)
 {
     saveSprings();
     particles_.clearGhosts();
@@ -150,7 +150,7 @@ void System::removeParticles(std::vector<std::size_t> indices)
             }
         }
     }
-    forcesValid_ = false;
+    forcesValid_ = forcesValid_ && keepLoads;
 }
 
 double System::maxRadius() const
@@ -342,12 +342,8 @@ void System::rebuild()
     contactRange_ = 2*rMax + skin_;
     if (decomposition_)
     {
-        // The reach is at most one cell (chooseReach). The loads of the
-        // owned particles stay valid (migrants bring theirs): the exchange
-        // must not make a run recompute forces a serial one would not.
-        const bool forcesWereValid = forcesValid_;
+        // The reach is at most one cell (chooseReach).
         decomposition_->exchange(*this, 2*rMax + 2*contactRange_);
-        forcesValid_ = forcesWereValid;
     }
     if (stepCount_ >= nextSortStep_)
     {

@@ -107,8 +107,11 @@ public:
         int sizeClass
     );
 
-    // Removes the local particles whose indices are listed.
-    void removeParticles(std::vector<std::size_t> indices);
+    // Removes the local particles whose indices are listed. With
+    // keepLoads they are no loss to the others (halo copies, or particles
+    // another rank of a decomposed run owns and integrates): the loads of
+    // the rest stay valid, as they would in a serial run.
+    void removeParticles(std::vector<std::size_t> indices, bool keepLoads = false);
 
     // One velocity-Verlet step.
     void step();

@@ -778,6 +778,13 @@ void demCase::report(Ostream& os) const
     {
         line<< "(not yet known)";
     }
+    if (decomposition_)
+    {
+        line<< ", processors: halo copies "
+            << returnReduce(label(decomposition_->nHalo()), sumOp<label>())
+            << ", migrations "
+            << returnReduce(label(decomposition_->nMigrated()), sumOp<label>());
+    }
     long deferred = 0;
     for (const dem::Inserter& inserter : simulation_->inserters())
     {

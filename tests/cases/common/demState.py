@@ -38,3 +38,18 @@ def write_particles(path, particles):
     lines.append("springs 0")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def read_decomposed(case, time):
+    """The particles of a parallel run's processor*/<time>/demState files,
+    by id; raises if an id is on two processors."""
+    import glob
+    import os
+    merged = {}
+    for path in sorted(glob.glob(os.path.join(case, "processor*", time, "demState"))):
+        for p in read_particles(path):
+            if p["id"] in merged:
+                raise ValueError(f"particle {p['id']} on two processors")
+            p["processor"] = path.split(os.sep)[-3]
+            merged[p["id"]] = p
+    return merged
