@@ -54,7 +54,8 @@ Decomposition::Decomposition(Communicator& communicator, Partition& partition)
     partition_(partition),
     exportIds_(communicator.size()),
     exportIndex_(communicator.size()),
-    importIndex_(communicator.size())
+    importIndex_(communicator.size()),
+    sentAsleep_(communicator.size())
 {}
 
 void Decomposition::distribute(System& system)
@@ -145,98 +146,230 @@ std::vector<int> Decomposition::claim
     return owner;
 }
 
-void Decomposition::transfer
+void Decomposition::pack
 (
     System& system,
-    const std::vector<std::vector<std::size_t>>& outgoing,
-    bool move,
+    const std::vector<std::size_t>& indices,
+    const std::vector<System::PairSpring>& arrived,
+    ByteWriter& out
+)
+{
+    ParticleStore& p = system.particles();
+    std::vector<char> flagged(p.nLocal, 0);
+    std::unordered_set<Label> ids;
+    for (const std::size_t i : indices)
+    {
+        flagged[i] = 1;
+        ids.insert(p.id[i]);
+    }
+    std::vector<System::PairSpring> springs;
+    if (!indices.empty())
+    {
+        springs = system.springsOf(flagged);
+    }
+    for (const System::PairSpring& s : arrived)
+    {
+        if (ids.count(s.idA) || ids.count(s.idB))
+        {
+            springs.push_back(s);
+        }
+    }
+    out.put(std::uint64_t(indices.size()));
+    for (const std::size_t i : indices)
+    {
+        p.packLocal(i, out);
+    }
+    out.put(std::uint64_t(springs.size()));
+    for (const System::PairSpring& s : springs)
+    {
+        out.put(s);
+    }
+}
+
+void Decomposition::unpack
+(
+    ParticleStore& p,
+    ByteReader& in,
+    int owner,
+    const std::unordered_map<Label, int>& haloIndex,
+    std::vector<System::PairSpring>& arrived
+)
+{
+    const std::uint64_t nParticles = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < nParticles; ++k)
+    {
+        p.unpackLocal(in, owner, haloIndex);
+    }
+    const std::uint64_t nSprings = in.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < nSprings; ++k)
+    {
+        arrived.push_back(in.get<System::PairSpring>());
+    }
+}
+
+void Decomposition::migrate
+(
+    System& system,
+    const std::vector<std::vector<std::size_t>>& leaving,
     std::vector<System::PairSpring>& arrived
 )
 {
     ParticleStore& p = system.particles();
     std::vector<Bytes> send(nRanks());
-    std::vector<std::size_t> leaving;
+    std::vector<std::size_t> gone;
     for (int r = 0; r < nRanks(); ++r)
     {
-        if (outgoing[r].empty())
+        if (r != rank())
+        {
+            ByteWriter w(send[r]);
+            pack(system, leaving[r], arrived, w);
+            gone.insert(gone.end(), leaving[r].begin(), leaving[r].end());
+        }
+    }
+    system.removeParticles(gone, true);     // they bring their loads
+    nMigrated_ += long(gone.size());
+    const std::vector<Bytes> received = comm_.allToAll(send);
+    std::unordered_map<Label, int> haloIndex;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.isHalo(i))
+        {
+            haloIndex.emplace(p.id[i], int(i));
+        }
+    }
+    // A migrant this rank had as a halo copy takes the copy's place.
+    for (int r = 0; r < nRanks(); ++r)
+    {
+        if (r != rank())
+        {
+            ByteReader in(received[r]);
+            unpack(p, in, -1, haloIndex, arrived);
+        }
+    }
+}
+
+void Decomposition::refreshHalo
+(
+    System& system,
+    const std::vector<std::vector<std::size_t>>& exports,
+    std::vector<System::PairSpring>& arrived
+)
+{
+    ParticleStore& p = system.particles();
+    std::vector<Bytes> send(nRanks());
+    for (int r = 0; r < nRanks(); ++r)
+    {
+        if (r == rank())
         {
             continue;
         }
-        std::vector<char> flagged(p.nLocal, 0);
-        for (const std::size_t i : outgoing[r])
+        // Copies already there are kept (their states follow each step);
+        // the rank drops those no longer sent and gets the new ones whole.
+        std::vector<Label> now;
+        for (const std::size_t i : exports[r])
         {
-            flagged[i] = 1;
+            now.push_back(p.id[i]);
         }
-        std::vector<System::PairSpring> springs = system.springsOf(flagged);
-        std::unordered_set<Label> ids;
-        for (const std::size_t i : outgoing[r])
+        std::sort(now.begin(), now.end());
+        std::vector<Label> dropped;
+        std::set_difference
+        (
+            exportIds_[r].begin(), exportIds_[r].end(), now.begin(), now.end(),
+            std::back_inserter(dropped)
+        );
+        std::vector<std::size_t> added;
+        for (const std::size_t i : exports[r])
         {
-            ids.insert(p.id[i]);
-        }
-        for (const System::PairSpring& s : arrived)
-        {
-            if (ids.count(s.idA) || ids.count(s.idB))
+            if (!std::binary_search(exportIds_[r].begin(), exportIds_[r].end(), p.id[i]))
             {
-                springs.push_back(s);
+                added.push_back(i);
             }
         }
         ByteWriter w(send[r]);
-        w.put(std::uint64_t(outgoing[r].size()));
-        for (const std::size_t i : outgoing[r])
+        w.put(std::uint64_t(dropped.size()));
+        for (const Label d : dropped)
         {
-            p.packLocal(i, w);
+            w.put(d);
         }
-        w.put(std::uint64_t(springs.size()));
-        for (const System::PairSpring& s : springs)
-        {
-            w.put(s);
-        }
-        if (move)
-        {
-            leaving.insert(leaving.end(), outgoing[r].begin(), outgoing[r].end());
-        }
-    }
-    if (move)
-    {
-        system.removeParticles(leaving, true);    // they bring their loads
-        nMigrated_ += long(leaving.size());
+        pack(system, added, arrived, w);
+        exportIds_[r].swap(now);
     }
     const std::vector<Bytes> received = comm_.allToAll(send);
+
+    std::vector<std::size_t> drop;
+    {
+        std::unordered_map<Label, int> haloIndex;
+        for (std::size_t i = 0; i < p.nLocal; ++i)
+        {
+            if (p.isHalo(i))
+            {
+                haloIndex.emplace(p.id[i], int(i));
+            }
+        }
+        for (int r = 0; r < nRanks(); ++r)
+        {
+            if (r == rank())
+            {
+                continue;
+            }
+            ByteReader in(received[r]);
+            const std::uint64_t nDropped = in.get<std::uint64_t>();
+            for (std::uint64_t k = 0; k < nDropped; ++k)
+            {
+                const auto copy = haloIndex.find(in.get<Label>());
+                if (copy != haloIndex.end() && p.haloOwner[copy->second] == r)
+                {
+                    drop.push_back(copy->second);
+                }
+            }
+        }
+    }
+    system.removeParticles(drop, true);
+    const std::unordered_map<Label, int> none;
     for (int r = 0; r < nRanks(); ++r)
     {
-        if (received[r].empty())
+        if (r == rank())
         {
             continue;
         }
         ByteReader in(received[r]);
-        const std::uint64_t nParticles = in.get<std::uint64_t>();
-        for (std::uint64_t k = 0; k < nParticles; ++k)
+        const std::uint64_t nDropped = in.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < nDropped; ++k)
         {
-            p.unpackLocal(in, move ? -1 : r);
+            in.get<Label>();
         }
-        const std::uint64_t nSprings = in.get<std::uint64_t>();
-        for (std::uint64_t k = 0; k < nSprings; ++k)
-        {
-            arrived.push_back(in.get<System::PairSpring>());
-        }
+        unpack(p, in, r, none, arrived);
     }
 }
 
 std::vector<std::vector<std::size_t>> Decomposition::haloExports
 (
     const System& system,
-    double haloWidth
+    double contactRange
 )
 {
     const ParticleStore& p = system.particles();
     const PeriodicBoundary& periodic = system.periodic();
     std::vector<std::vector<std::size_t>> exports(nRanks());
 
-    // The grid spans every rank's owned particles and a halo width more.
+    // The neighbour list pairs i and j closer than ri + rj + ai + aj, at
+    // most 2 rMax + ai + aj, the reach a being skin/2 for a slow particle
+    // and at most one contact range h = 2 rMax + skin for a fast one
+    // (System.H). On a grid of cells h, j is so within 1 cell of a slow i
+    // when both are slow, 2 cells when one is fast and 3 when both are:
+    // each rank marks the cells within 1 and 2 cells of its particles and
+    // within 2 and 3 of its fast ones, and receives the others' particles
+    // in them. The few fast ones (a falling stream) widen the halo only
+    // around themselves.
+    enum : char { near1 = 1, near2 = 2, fast2 = 4, fast3 = 8 };
     const double huge = std::numeric_limits<double>::max();
     std::vector<double> extent(6, -huge);
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
         for (int d = 0; d < 3; ++d)
         {
             extent[d] = std::max(extent[d], p.position[i][d]);
@@ -251,52 +384,78 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
     Occupancy occ;
     for (int d = 0; d < 3; ++d)
     {
-        occ.upper[d] = extent[d] + haloWidth;
-        occ.lower[d] = -extent[3 + d] - haloWidth;
+        occ.upper[d] = extent[d] + 3*contactRange;
+        occ.lower[d] = -extent[3 + d] - 3*contactRange;
     }
-    // Cells no smaller than the halo width; at most about a million, so
+    // Cells no smaller than the contact range; at most about 4 million, so
     // the maps stay small to gather.
-    double cell = haloWidth;
-    while (CellGrid(occ.lower, occ.upper, cell).size() > (1u << 20))
+    double cell = contactRange;
+    while (CellGrid(occ.lower, occ.upper, cell).size() > (1u << 22))
     {
         cell *= 2;
     }
     occ.grid = CellGrid(occ.lower, occ.upper, cell);
     const CellGrid& g = occ.grid;
 
-    Bytes near(g.size(), 0);
+    std::vector<char> fast(p.nLocal);
+    Bytes occupied(g.size(), 0);        // 1: a particle, 2: a fast one
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        int cx, cy, cz;
-        g.index(p.position[i], cx, cy, cz);
-        for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, g.nz - 1); ++z)
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, g.ny - 1); ++y)
-        for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, g.nx - 1); ++x)
+        if (p.isHalo(i))
         {
-            near[(std::size_t(z)*g.ny + y)*g.nx + x] = 1;
+            continue;
+        }
+        fast[i] = system.reachOf(i) > 0.5*system.skin();
+        char& o = occupied[occ.cellOf(p.position[i])];
+        o = std::max(o, char(fast[i] ? 2 : 1));
+    }
+    Bytes marks(g.size(), 0);
+    for (std::size_t c = 0; c < g.size(); ++c)
+    {
+        if (!occupied[c])
+        {
+            continue;
+        }
+        const int cx = int(c % g.nx), cy = int((c/g.nx) % g.ny), cz = int(c/(std::size_t(g.nx)*g.ny));
+        const int shells = occupied[c] == 2 ? 3 : 2;
+        for (int z = std::max(cz - shells, 0); z <= std::min(cz + shells, g.nz - 1); ++z)
+        for (int y = std::max(cy - shells, 0); y <= std::min(cy + shells, g.ny - 1); ++y)
+        for (int x = std::max(cx - shells, 0); x <= std::min(cx + shells, g.nx - 1); ++x)
+        {
+            const int d = std::max({std::abs(x - cx), std::abs(y - cy), std::abs(z - cz)});
+            char& m = marks[(std::size_t(z)*g.ny + y)*g.nx + x];
+            m |= (d <= 1 ? near1 : 0) | (d <= 2 ? near2 : 0);
+            if (occupied[c] == 2)
+            {
+                m |= (d <= 2 ? fast2 : 0) | fast3;
+            }
         }
     }
-    const std::vector<Bytes> nearOf = comm_.allGather(near);
+    const std::vector<Bytes> marksOf = comm_.allGather(marks);
 
     const bool periodicDomain =
         periodic.kind() != PeriodicBoundary::Kind::none;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
         const Vec3& x = p.position[i];
-        const std::size_t c = occ.cellOf(x);
+        const char wanted = fast[i] ? (near2 | fast3) : (near1 | fast2);
         const bool nearFace =
-            periodicDomain && periodic.distanceToBoundary(x) < 2*haloWidth;
+            periodicDomain && periodic.distanceToBoundary(x) < 4*contactRange;
         for (int r = 0; r < nRanks(); ++r)
         {
             if (r == rank())
             {
                 continue;
             }
-            bool needed = nearOf[r][c];
+            bool needed = marksOf[r][occ.cellOf(x)] & wanted;
             for (int k = 0; nearFace && !needed && k < periodic.nTransforms(); ++k)
             {
                 const Vec3 y = periodic.transformPoint(k, x);
-                needed = occ.inside(y) && nearOf[r][occ.cellOf(y)];
+                needed = occ.inside(y) && (marksOf[r][occ.cellOf(y)] & wanted);
             }
             if (needed)
             {
@@ -307,28 +466,13 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
     return exports;
 }
 
-void Decomposition::exchange(System& system, double haloWidth)
+void Decomposition::exchange(System& system, double contactRange)
 {
     ParticleStore& p = system.particles();
-
-    // Halo copies are made anew from their owners. Their springs are held
-    // (with any from distribute) and added again, with the springs that
-    // arrive, once both particles of each are here.
+    // Springs that arrive (with those held by distribute) are added once
+    // all particles are in place.
     std::vector<System::PairSpring> arrived;
     arrived.swap(held_);
-    std::vector<std::size_t> halo;
-    std::vector<char> isHalo(p.nLocal, 0);
-    for (std::size_t i = 0; i < p.nLocal; ++i)
-    {
-        if (p.isHalo(i))
-        {
-            halo.push_back(i);
-            isHalo[i] = 1;
-        }
-    }
-    const std::vector<System::PairSpring> ofHalo = system.springsOf(isHalo);
-    arrived.insert(arrived.end(), ofHalo.begin(), ofHalo.end());
-    system.removeParticles(halo, true);
 
     // Particles that left this rank's part go to the rank that holds them.
     std::vector<Vec3> position;
@@ -336,7 +480,7 @@ void Decomposition::exchange(System& system, double haloWidth)
     std::vector<std::size_t> index;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (!partition_.contains(p.position[i], p.id[i]))
+        if (!p.isHalo(i) && !partition_.contains(p.position[i], p.id[i]))
         {
             position.push_back(p.position[i]);
             id.push_back(p.id[i]);
@@ -352,21 +496,9 @@ void Decomposition::exchange(System& system, double haloWidth)
             leaving[owner[k]].push_back(index[k]);
         }
     }
-    transfer(system, leaving, true, arrived);
+    migrate(system, leaving, arrived);
 
-    // The halo.
-    const std::vector<std::vector<std::size_t>> exports =
-        haloExports(system, haloWidth);
-    for (int r = 0; r < nRanks(); ++r)
-    {
-        exportIds_[r].clear();
-        for (const std::size_t i : exports[r])
-        {
-            exportIds_[r].push_back(p.id[i]);
-        }
-        std::sort(exportIds_[r].begin(), exportIds_[r].end());
-    }
-    transfer(system, exports, false, arrived);
+    refreshHalo(system, haloExports(system, contactRange), arrived);
     system.addSprings(arrived);
 }
 
@@ -395,6 +527,11 @@ void Decomposition::indexHalo(const ParticleStore& p)
         {
             exportIndex_[r].push_back(indexOfId.at(particle));
         }
+        sentAsleep_[r].clear();
+        for (const int i : exportIndex_[r])
+        {
+            sentAsleep_[r].push_back(p.asleep[i]);
+        }
         std::sort(imports[r].begin(), imports[r].end());
         importIndex_[r].clear();
         for (const auto& entry : imports[r])
@@ -404,30 +541,53 @@ void Decomposition::indexHalo(const ParticleStore& p)
     }
 }
 
-void Decomposition::updateHalo(ParticleStore& p, std::vector<int>& woken)
+bool Decomposition::updateHalo
+(
+    ParticleStore& p,
+    std::vector<int>& woken,
+    bool rebuild
+)
 {
+    // Sleeping particles do not move: only the awake, and those that fell
+    // asleep or woke since the last message, are sent, by their place in
+    // the export list.
     std::vector<Bytes> send(nRanks());
     for (int r = 0; r < nRanks(); ++r)
     {
-        ByteWriter w(send[r]);
-        for (const int i : exportIndex_[r])
+        if (r == rank())
         {
+            continue;
+        }
+        ByteWriter w(send[r]);
+        w.put(char(rebuild));
+        std::vector<char>& sent = sentAsleep_[r];
+        for (std::size_t k = 0; k < exportIndex_[r].size(); ++k)
+        {
+            const int i = exportIndex_[r][k];
+            if (p.asleep[i] && sent[k])
+            {
+                continue;
+            }
+            w.put(std::uint32_t(k));
             putVector(w, p.position[i]);
             putVector(w, p.velocity[i]);
             putVector(w, p.angularVelocity[i]);
             w.put(p.asleep[i]);
+            sent[k] = p.asleep[i];
         }
     }
     const std::vector<Bytes> received = comm_.allToAll(send);
     for (int r = 0; r < nRanks(); ++r)
     {
-        if (importIndex_[r].empty())
+        if (r == rank())
         {
             continue;
         }
         ByteReader in(received[r]);
-        for (const int i : importIndex_[r])
+        rebuild = in.get<char>() || rebuild;
+        while (!in.done())
         {
+            const int i = importIndex_[r].at(in.get<std::uint32_t>());
             p.position[i] = getVector(in);
             p.velocity[i] = getVector(in);
             p.angularVelocity[i] = getVector(in);
@@ -439,6 +599,7 @@ void Decomposition::updateHalo(ParticleStore& p, std::vector<int>& woken)
             p.asleep[i] = asleep;
         }
     }
+    return rebuild;
 }
 
 std::vector<Obstacle> Decomposition::ownedNear

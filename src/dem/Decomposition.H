@@ -9,12 +9,11 @@
 // owner's part migrates, with its whole state and its contact springs.
 //
 // Halo: at the same time every rank receives copies of the particles other
-// ranks own within the halo width of its own ones, directly or through a
-// periodic image (the rank then makes the periodic ghosts of its halo
-// copies itself, so processor and cyclic boundaries combine). The width is
-// 2 rMax + 2 aMax, aMax the largest reach of the neighbour list (one cell):
-// every partner the list can pair with an owned particle before the next
-// rebuild. Each rank lists the pairs of its owned particles with every
+// ranks own that its neighbour list may pair with its own ones before the
+// next rebuild, directly or through a periodic image (the rank then makes
+// the periodic ghosts of its halo copies itself, so processor and cyclic
+// boundaries combine): those within 2 rMax + ai + aj, a the reach of each
+// (haloExports). Each rank lists the pairs of its owned particles with every
 // partner, halo copies included, and applies their forces to its own
 // particle only; pairs of two halo copies are not listed. A contact across
 // ranks is so evaluated on both sides from the same states, and each
@@ -22,7 +21,8 @@
 // trajectories equal the serial ones up to the order of summation.
 //
 // Halo states are sent each step after the drift (position, velocity, spin,
-// sleep flag), so a copy always equals its owner when forces are computed;
+// sleep flag; sleeping particles only when the flag changes), so a copy
+// always equals its owner when forces are computed;
 // a copy its owner woke gets its dormant contacts listed (System). Springs
 // travel with the particles, keyed by the two ids and the periodic image
 // (System::springsOf, addSprings), so a contact keeps its history through
@@ -38,6 +38,7 @@
 #include "System.H"
 #include "Types.H"
 
+#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -77,16 +78,18 @@ public:
 
     // At a rebuild, after the owned particles are wrapped into the domain:
     // migrates particles that left this rank's part and makes the halo
-    // anew.
-    void exchange(System& system, double haloWidth);
+    // anew (contactRange: 2 rMax + skin).
+    void exchange(System& system, double contactRange);
 
     // After the rebuild has (re)sorted the particles: the order in which
     // halo states go out and come in each step (by id on both sides).
     void indexHalo(const ParticleStore& p);
 
     // After the drift: owners' states to their halo copies. Appends the
-    // halo copies whose owners woke them since the last call.
-    void updateHalo(ParticleStore& p, std::vector<int>& woken);
+    // halo copies whose owners woke them since the last call. Takes this
+    // rank's need of a rebuild and returns whether any rank needs one
+    // (sent along, so a step costs one exchange).
+    bool updateHalo(ParticleStore& p, std::vector<int>& woken, bool rebuild);
 
     // The owned particles of all ranks whose centre, or a periodic image
     // of it, lies in the box (for insertion, which must see them all).
@@ -108,6 +111,8 @@ private:
     std::vector<std::vector<Label>> exportIds_;     // per rank, sorted
     std::vector<std::vector<int>> exportIndex_;
     std::vector<std::vector<int>> importIndex_;
+    // Per rank and export: the sleep flag its halo copy has now.
+    std::vector<std::vector<char>> sentAsleep_;
     // Springs of particles distribute removed, until the first exchange.
     std::vector<System::PairSpring> held_;
     std::size_t nHalo_ = 0;
@@ -121,16 +126,40 @@ private:
         const std::vector<Label>& id
     );
 
-    // Sends outgoing[r] (local indices) with their springs to rank r (the
-    // springs this rank holds, and those in `arrived` from an earlier
-    // transfer of this exchange). With move the particles leave this rank
-    // and arrive owned; without, they stay and arrive as halo copies. The
-    // springs that come in are appended to `arrived`.
-    void transfer
+    // Writes the particles (local indices) whole, with their springs: those
+    // held here and those in `arrived` from earlier in this exchange.
+    void pack
     (
         System& system,
-        const std::vector<std::vector<std::size_t>>& outgoing,
-        bool move,
+        const std::vector<std::size_t>& indices,
+        const std::vector<System::PairSpring>& arrived,
+        ByteWriter& out
+    );
+    // Reads what pack wrote: particles owned by `owner` (-1: here; those
+    // in `copies`, id to index, take the place of this rank's halo copy),
+    // springs appended to `arrived`.
+    void unpack
+    (
+        ParticleStore& p,
+        ByteReader& in,
+        int owner,
+        const std::unordered_map<Label, int>& copies,
+        std::vector<System::PairSpring>& arrived
+    );
+    // Sends leaving[r] (owned local indices) to rank r to own.
+    void migrate
+    (
+        System& system,
+        const std::vector<std::vector<std::size_t>>& leaving,
+        std::vector<System::PairSpring>& arrived
+    );
+    // Makes each rank r's halo copies of this rank's particles those of
+    // exports[r]: it drops those no longer listed and gets the new ones
+    // (the others stay, their states sent every step).
+    void refreshHalo
+    (
+        System& system,
+        const std::vector<std::vector<std::size_t>>& exports,
         std::vector<System::PairSpring>& arrived
     );
 
@@ -138,7 +167,7 @@ private:
     std::vector<std::vector<std::size_t>> haloExports
     (
         const System& system,
-        double haloWidth
+        double contactRange
     );
 };
 

@@ -55,12 +55,39 @@ std::size_t ParticleStore::nOwned() const
 
 void ParticleStore::packLocal(std::size_t i, ByteWriter& out)
 {
+    out.put(id[i]);
     forEachArray(false, [&](auto& values) { out.put(values[i]); });
 }
 
-void ParticleStore::unpackLocal(ByteReader& in, int owner)
+void ParticleStore::unpackLocal
+(
+    ByteReader& in,
+    int owner,
+    const std::unordered_map<Label, int>& copies
+)
 {
     assert(nGhost() == 0);
+    const auto copy = copies.find(in.get<Label>());
+    if (copy != copies.end())
+    {
+        // The copy's neighbour-list bookkeeping stays: its springs here
+        // are keyed to it.
+        const std::size_t i = copy->second;
+        const int row = springRow[i], dormant = dormantContacts[i];
+        forEachArray
+        (
+            false,
+            [&](auto& values)
+            {
+                using T = typename std::decay_t<decltype(values)>::value_type;
+                values[i] = in.get<T>();
+            }
+        );
+        springRow[i] = row;
+        dormantContacts[i] = dormant;
+        haloOwner[i] = owner;
+        return;
+    }
     forEachArray
     (
         false,

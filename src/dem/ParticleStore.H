@@ -12,6 +12,7 @@
 #include "Types.H"
 
 #include <Eigen/Core>
+#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -101,8 +102,14 @@ struct ParticleStore
     // bookkeeping and the halo owner excepted).
     void packLocal(std::size_t i, ByteWriter& out);
     // Appends a local particle from what packLocal wrote, as a halo copy
-    // owned by `owner` (-1: owned here).
-    void unpackLocal(ByteReader& in, int owner);
+    // owned by `owner` (-1: owned here), or, if `copies` (id to index)
+    // holds its id, puts it in that particle's place.
+    void unpackLocal
+    (
+        ByteReader& in,
+        int owner,
+        const std::unordered_map<Label, int>& copies
+    );
 
     std::size_t size() const { return position.size(); }
     std::size_t nGhost() const { return size() - nLocal; }

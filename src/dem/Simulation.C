@@ -290,6 +290,35 @@ void Simulation::writeState(const std::string& fileName)
     }
 }
 
+std::vector<Vec3> statePositions(const std::string& fileName)
+{
+    std::ifstream is(fileName);
+    std::string header;
+    std::getline(is, header);
+    if (!is || header != stateHeader)
+    {
+        throw InputError(fileName, "header", "not a burdenFoam DEM state (version 1)");
+    }
+    std::string line;
+    while (std::getline(is, line) && line.compare(0, 10, "particles ") != 0)
+    {}
+    const std::size_t n = std::stoul(line.substr(10));
+    std::vector<Vec3> x(n);
+    for (std::size_t i = 0; i < n && is; ++i)
+    {
+        std::string id, material, sizeClass;
+        is >> id >> material >> sizeClass;
+        readHex(is);                            // radius
+        x[i] = readVec(is);
+        std::getline(is, line);
+    }
+    if (!is)
+    {
+        throw InputError(fileName, "particles", "truncated or malformed");
+    }
+    return x;
+}
+
 void Simulation::readState(const std::vector<std::string>& fileNames)
 {
     read(fileNames, false);

@@ -57,6 +57,9 @@ struct MassLedger
     }
 };
 
+// The particle positions of a state file (Simulation::writeState).
+std::vector<Vec3> statePositions(const std::string& fileName);
+
 class Simulation
 {
 public:

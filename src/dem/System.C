@@ -118,22 +118,28 @@ void System::removeParticles(std::vector<std::size_t> indices, bool keepLoads)
     std::unordered_set<Label> removedIds;
     for (const std::size_t i : indices)
     {
-        removedIds.insert(particles_.id[i]);
+        if (particles_.dormantContacts[i] > 0)
+        {
+            removedIds.insert(particles_.id[i]);
+        }
         particles_.removeLocal(i);
     }
     // Dormant contacts of removed particles end; their partners count one
     // fewer.
     std::vector<SpringKey> ended;
-    dormantSprings_.forEach
-    (
-        [&](const SpringKey& k, const Vec3&)
-        {
-            if (removedIds.count(k.a) || removedIds.count(k.b))
+    if (!removedIds.empty())
+    {
+        dormantSprings_.forEach
+        (
+            [&](const SpringKey& k, const Vec3&)
             {
-                ended.push_back(k);
+                if (removedIds.count(k.a) || removedIds.count(k.b))
+                {
+                    ended.push_back(k);
+                }
             }
-        }
-    );
+        );
+    }
     if (!ended.empty())
     {
         const std::unordered_map<Label, int> index = localIndexOfId();
@@ -161,11 +167,6 @@ double System::maxRadius() const
         r = std::max(r, particles_.radius[i]);
     }
     return decomposition_ ? decomposition_->communicator().max(r) : r;
-}
-
-bool System::anyRank(bool flag) const
-{
-    return decomposition_ ? decomposition_->communicator().anyTrue(flag) : flag;
 }
 
 bool System::needsRebuild() const
@@ -342,8 +343,7 @@ void System::rebuild()
     contactRange_ = 2*rMax + skin_;
     if (decomposition_)
     {
-        // The reach is at most one cell (chooseReach).
-        decomposition_->exchange(*this, 2*rMax + 2*contactRange_);
+        decomposition_->exchange(*this, contactRange_);
     }
     if (stepCount_ >= nextSortStep_)
     {
@@ -391,21 +391,22 @@ void System::chooseReach()
     // move |v| reachHorizon + skin/2 before the next rebuild, at most one
     // cell.
     const ParticleStore& p = particles_;
-    const double halfSkin = 0.5*skin_;
-    const double horizon = reachHorizonSteps_*timeStep_;
-    const double cell = contactRange_;
-    reach_.assign(p.nLocal, halfSkin);
+    reach_.resize(p.nLocal);
     nReaching_ = 0;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        const double flight = p.velocity[i].norm()*horizon;
-        if (flight <= halfSkin || reachHorizonSteps_ == 0)
-        {
-            continue;
-        }
-        reach_[i] = std::min(halfSkin + flight, cell);
-        ++nReaching_;
+        reach_[i] = reachOf(i);
+        nReaching_ += reach_[i] > 0.5*skin_;
     }
+}
+
+double System::reachOf(std::size_t i) const
+{
+    const double halfSkin = 0.5*skin_;
+    const double flight =
+        particles_.velocity[i].norm()*reachHorizonSteps_*timeStep_;
+    return flight <= halfSkin || reachHorizonSteps_ == 0
+      ? halfSkin : std::min(halfSkin + flight, contactRange_);
 }
 
 void System::sortByCell()
@@ -743,11 +744,30 @@ void System::step()
 {
     // Decomposed, every rank rebuilds and recomputes when any must: a
     // particle inserted or removed on one changes the contacts of all.
-    if (anyRank(!listValid_))
+    bool rebuildNow = !listValid_, recompute = !forcesValid_;
+    if (decomposition_)
+    {
+        std::vector<double> flags{double(rebuildNow), double(recompute)};
+        decomposition_->communicator().max(flags);
+        rebuildNow = flags[0] > 0;
+        recompute = flags[1] > 0;
+    }
+    if (decomposition_ && (rebuildNow || recompute))
+    {
+        // Forces now need the halo copies' full-step states (the step's
+        // own update comes after the drift).
+        std::vector<int> woken;
+        decomposition_->updateHalo(particles_, woken, false);
+        if (!rebuildNow && sleep_.enabled && !woken.empty())
+        {
+            listWoken(woken);
+        }
+    }
+    if (rebuildNow)
     {
         rebuild();
     }
-    if (anyRank(!forcesValid_))
+    if (recompute)
     {
         computeForces();
     }
@@ -763,11 +783,12 @@ void System::step()
         }
     }
     std::vector<int> wokenHalo;
+    bool rebuildNeeded = needsRebuild();
     if (decomposition_)
     {
-        decomposition_->updateHalo(p, wokenHalo);
+        rebuildNeeded = decomposition_->updateHalo(p, wokenHalo, rebuildNeeded);
     }
-    if (anyRank(needsRebuild()))
+    if (rebuildNeeded)
     {
         rebuild();
     }
@@ -1425,14 +1446,22 @@ std::vector<System::PairSpring> System::springsOf
 
 void System::addSprings(const std::vector<PairSpring>& springs)
 {
+    if (springs.empty())
+    {
+        return;
+    }
     ParticleStore& p = particles_;
     const std::unordered_map<Label, int> index = localIndexOfId();
     for (const PairSpring& s : springs)
     {
         const auto a = index.find(s.idA), b = index.find(s.idB);
-        if (a == index.end() || b == index.end())
+        if
+        (
+            a == index.end() || b == index.end()
+         || (p.isHalo(a->second) && p.isHalo(b->second))
+        )
         {
-            continue;
+            continue;   // not both here, or a pair no rank lists here
         }
         const SpringKey key
         {

@@ -149,6 +149,9 @@ public:
     // 0: every particle reaches skin/2, the plain Verlet list).
     void setReachHorizonSteps(int steps) { reachHorizonSteps_ = steps; }
     int reachHorizonSteps() const { return reachHorizonSteps_; }
+    double skin() const { return skin_; }
+    // The reach local particle i gets at a rebuild now (from its speed).
+    double reachOf(std::size_t i) const;
 
     // Radius of the axis core (0 without rotational periodicity).
     double axisCoreRadius() const { return axisCoreRadius_; }
@@ -335,7 +338,6 @@ private:
 
     // Over all ranks of a decomposed run.
     double maxRadius() const;
-    bool anyRank(bool flag) const;
     // Whether pair (i, j) joins two halo copies (or their ghosts), which no
     // rank needs listed here.
     bool haloPair(int i, int j) const

@@ -330,7 +330,7 @@ void demCase::read()
                 file.expand();
                 if (!file.isAbsolute())
                 {
-                    file = runTime_.path()/file;
+                    file = runTime_.globalPath()/file;
                 }
                 dem::TriangleMeshWall mesh = checked
                 (
@@ -574,8 +574,7 @@ std::vector<std::string> demCase::stateFiles(bool& whole) const
     if (Pstream::parRun())
     {
         const fileName global =
-            runTime_.rootPath()/runTime_.globalCaseName()
-           /runTime_.timeName()/"demState";
+            runTime_.globalPath()/runTime_.timeName()/"demState";
         whole = true;
         return isFile(global) ? std::vector<std::string>{global}
           : std::vector<std::string>();
@@ -631,7 +630,7 @@ void demCase::restart()
         initial.expand();
         if (!initial.isAbsolute())
         {
-            initial = runTime_.rootPath()/runTime_.globalCaseName()/initial;
+            initial = runTime_.globalPath()/initial;
         }
         if (!isFile(initial))
         {

@@ -87,26 +87,26 @@ meshPartition::meshPartition(const polyMesh& mesh)
 
 bool meshPartition::contains(const dem::Vec3& x, dem::Label id)
 {
+    // A particle at rest where it was last found (most of a bed: asleep)
+    // is still there.
+    const auto last = last_.find(id);
+    if (last != last_.end() && last->second.position == x)
+    {
+        return last->second.inside;
+    }
     const point location = toVector(x);
-    const auto last = lastCell_.find(id);
-    if
-    (
-        last != lastCell_.end()
-     && mesh_.pointInCell(location, last->second, search_.decompMode())
-    )
+    const label seed = last == last_.end() ? -1 : last->second.cell;
+    label celli = -1;
+    if (seed >= 0 && mesh_.pointInCell(location, seed, search_.decompMode()))
     {
-        return true;
+        celli = seed;
     }
-    const label celli = findCellFrom
-    (
-        search_, location, last == lastCell_.end() ? -1 : last->second
-    );
-    if (celli < 0)
+    else
     {
-        return false;
+        celli = findCellFrom(search_, location, seed);
     }
-    lastCell_[id] = celli;
-    return true;
+    last_[id] = {x, celli >= 0 ? celli : seed, celli >= 0};
+    return celli >= 0;
 }
 
 } // End namespace Foam

@@ -9,9 +9,11 @@ Description
 
     meshPartition: a rank owns the particles whose centre lies in a cell of
     its piece of the decomposed mesh, so a particle is integrated where
-    its voidage and drag are mapped. The test starts from the cell where
-    the particle was last found (a particle mostly stays in it), then
-    walks and, failing that, searches the octree (cellLocation.H).
+    its voidage and drag are mapped. A particle that has not moved since
+    its last test (asleep) keeps its answer; otherwise the test starts
+    from the cell where the particle was last found (a particle mostly
+    stays in it), then walks and, failing that, searches the octree
+    (cellLocation.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -55,7 +57,16 @@ class meshPartition
 {
     const polyMesh& mesh_;
     meshSearch search_;
-    std::unordered_map<dem::Label, label> lastCell_;
+    // Where each particle was tested last, whether it was in this piece
+    // of the mesh there, and the cell it was last found in (the seed of
+    // the next search; -1: none)
+    struct Found
+    {
+        dem::Vec3 position;
+        label cell;
+        bool inside;
+    };
+    std::unordered_map<dem::Label, Found> last_;
 
 public:
 

@@ -1,0 +1,242 @@
+/*---------------------------------------------------------------------------*\
+  burdenFoam: burdenDecompose
+
+Description
+    Decomposes a case's mesh for a parallel burdenFoam or burdenDemFoam run
+    balanced on the particles, and writes it as constant/cellDecomposition
+    for decomposePar's manual method:
+
+        numberOfSubdomains  2;
+        method              manual;
+        manualCoeffs        { dataFile "cellDecomposition"; }
+        burdenDecomposeCoeffs
+        {
+            method          azimuthal;  // or metis, scotch, hierarchical, ...
+            particleWeight  20;         // cost of a particle against a cell
+            origin          (0 0 0);    // azimuthal: the sector's axis
+            axis            (0 0 1);
+        }
+
+    Why: the particles crowd in the bed at the bottom of the mesh, and a
+    decomposition by cells alone (metis) puts the bed, and so nearly all
+    of the DEM's work, on one processor. Each cell weighs
+    1 + particleWeight n_c, n_c the particle centres in it, taken from the
+    DEM state the run starts from: the start time's demState, else
+    demProperties' initialState (none: cells only, for a pour).
+
+    azimuthal: cells sorted by the azimuth of their centre about the axis
+    and cut into wedges of equal weight, so every processor holds a share
+    of the bed and of the landing ring of a charge (which run round the
+    axis), and the cuts are planes through the axis. Any of OpenFOAM's
+    decomposition methods takes the same weights instead.
+
+Usage
+    burdenDecompose [-time t]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "meshSearch.H"
+#include "labelIOList.H"
+#include "decompositionMethod.H"
+#include "OSspecific.H"
+
+#include "Simulation.H"
+
+#include <algorithm>
+#include <numeric>
+
+using namespace Foam;
+
+// The state the run will start from, or an empty name.
+fileName startState(const Time& runTime)
+{
+    const fileName own = runTime.timePath()/"demState";
+    if (isFile(own))
+    {
+        return own;
+    }
+    IOdictionary properties
+    (
+        IOobject
+        (
+            "demProperties", runTime.constant(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+    if (!properties.found("initialState"))
+    {
+        return fileName();
+    }
+    fileName initial = properties.get<fileName>("initialState");
+    initial.expand();
+    return initial.isAbsolute() ? initial : runTime.path()/initial;
+}
+
+
+// Azimuthal wedges of equal weight.
+labelList azimuthal
+(
+    const polyMesh& mesh,
+    const scalarField& weight,
+    const label nDomains,
+    const dictionary& coeffs
+)
+{
+    const point origin = coeffs.getOrDefault<point>("origin", Zero);
+    vector axis = coeffs.getOrDefault<vector>("axis", vector(0, 0, 1));
+    axis /= mag(axis);
+    // Directions across the axis; the azimuth is measured from e1.
+    vector e1 = vector(1, 0, 0) - axis.x()*axis;
+    if (mag(e1) < 0.1)
+    {
+        e1 = vector(0, 1, 0) - axis.y()*axis;
+    }
+    e1 /= mag(e1);
+    const vector e2 = axis ^ e1;
+
+    const pointField& centres = mesh.cellCentres();
+    std::vector<scalar> azimuth(mesh.nCells());
+    forAll(centres, celli)
+    {
+        const vector r = centres[celli] - origin;
+        azimuth[celli] = std::atan2(r & e2, r & e1);
+    }
+    std::vector<label> order(mesh.nCells());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](label a, label b) { return azimuth[a] < azimuth[b]; }
+    );
+    const scalar total = sum(weight);
+    labelList domain(mesh.nCells());
+    scalar below = 0;
+    for (const label celli : order)
+    {
+        // the wedge whose share of the weight holds this cell's middle
+        const scalar middle = below + 0.5*weight[celli];
+        domain[celli] = min(label(nDomains*middle/total), nDomains - 1);
+        below += weight[celli];
+    }
+    return domain;
+}
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Writes constant/cellDecomposition, a decomposition balanced on the"
+        " particles, for decomposePar's manual method"
+    );
+    argList::noParallel();
+    #include "addTimeOptions.H"
+    #include "setRootCase.H"
+    #include "createTime.H"
+    instantList times = runTime.times();
+    const label startIndex = Time::findClosestTimeIndex
+    (
+        times, args.getOrDefault<scalar>("time", runTime.startTime().value())
+    );
+    if (startIndex >= 0)
+    {
+        runTime.setTime(times[startIndex], startIndex);
+    }
+    #include "createPolyMesh.H"
+
+    IOdictionary decomposeDict
+    (
+        IOobject
+        (
+            "decomposeParDict", runTime.system(), runTime,
+            IOobject::MUST_READ, IOobject::NO_WRITE
+        )
+    );
+    const label nDomains = decomposeDict.get<label>("numberOfSubdomains");
+    const dictionary& coeffs =
+        decomposeDict.subOrEmptyDict("burdenDecomposeCoeffs");
+    const word method = coeffs.getOrDefault<word>("method", "azimuthal");
+    const scalar particleWeight =
+        coeffs.getOrDefault<scalar>("particleWeight", 20);
+    if (nDomains < 1 || particleWeight < 0)
+    {
+        FatalIOErrorInFunction(decomposeDict)
+            << "numberOfSubdomains = " << nDomains << " (allowed: >= 1) and"
+            << " burdenDecomposeCoeffs/particleWeight = " << particleWeight
+            << " (allowed: >= 0)" << exit(FatalIOError);
+    }
+
+    scalarField weight(mesh.nCells(), 1.0);
+    const fileName state = startState(runTime);
+    label nParticles = 0, nOutside = 0;
+    if (!state.empty())
+    {
+        meshSearch search(mesh);
+        for (const dem::Vec3& x : dem::statePositions(state))
+        {
+            const label celli = search.findCell(point(x.x(), x.y(), x.z()));
+            if (celli < 0)
+            {
+                ++nOutside;
+                continue;
+            }
+            weight[celli] += particleWeight;
+            ++nParticles;
+        }
+        Info<< "Particles of " << state << ": " << nParticles
+            << " in the mesh, " << nOutside << " outside" << nl;
+    }
+    else
+    {
+        Info<< "No DEM state to start from: cells weigh alike" << nl;
+    }
+
+    labelList domain;
+    if (method == "azimuthal")
+    {
+        domain = azimuthal(mesh, weight, nDomains, coeffs);
+    }
+    else
+    {
+        dictionary methodDict(decomposeDict);
+        methodDict.set("method", method);
+        autoPtr<decompositionMethod> decomposer =
+            decompositionMethod::New(methodDict);
+        domain = decomposer->decompose(mesh, mesh.cellCentres(), weight);
+    }
+
+    scalarField domainWeight(nDomains, Zero);
+    labelList domainCells(nDomains, Zero);
+    forAll(domain, celli)
+    {
+        domainWeight[domain[celli]] += weight[celli];
+        ++domainCells[domain[celli]];
+    }
+    Info<< "Method " << method << ", particle weight " << particleWeight
+        << nl << "    processor  cells  particles" << nl;
+    forAll(domainWeight, proc)
+    {
+        Info<< "    " << proc << "  " << domainCells[proc] << "  "
+            << label(std::round((domainWeight[proc] - domainCells[proc])
+                  /max(particleWeight, SMALL)))
+            << nl;
+    }
+
+    labelIOList cellDecomposition
+    (
+        IOobject
+        (
+            "cellDecomposition", mesh.facesInstance(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        domain
+    );
+    cellDecomposition.write();
+    Info<< "Wrote " << cellDecomposition.objectPath() << nl
+        << "(decomposeParDict: method manual; manualCoeffs { dataFile"
+        << " \"cellDecomposition\"; })" << nl << nl << "End" << nl;
+    return 0;
+}
