@@ -15,6 +15,13 @@ Description
     OpenFOAM cloud lagrangian/particles (paraFoam, foamToVTK). startFrom
     latestTime continues a stopped run from its last written time.
 
+    Parallel: mpirun -np N burdenDemFoam -parallel on the decomposed case
+    (decomposePar; burdenDecompose balances it on the particles). Each
+    processor writes processorN/<time>/demState; burdenDemFoam -reconstruct
+    then writes the processors' latest time as one <time>/demState (with
+    particles.vtp and the cloud), for a serial continuation, burdenAnalysis
+    or the next stage (reconstructPar carries the cloud and the fields).
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -30,12 +37,39 @@ int main(int argc, char *argv[])
     (
         "DEM-only run of a burdenFoam case (constant/demProperties)"
     );
+    argList::addBoolOption
+    (
+        "reconstruct",
+        "write the processors' DEM state of their latest time as one"
+        " <time>/demState (with particles.vtp and the cloud), and stop"
+    );
     #include "setRootCase.H"
     #include "createTime.H"
 
-    const autoPtr<polyMesh> mesh = readMeshIfPresent(runTime);
-    demCase dem(runTime, mesh.get());
-    dem.runAlone(runTime);
+    if (args.found("reconstruct"))
+    {
+        const instantList times =
+            TimePaths::findTimes(runTime.path()/"processor0");
+        if (Pstream::parRun() || times.empty())
+        {
+            FatalErrorInFunction
+                << "-reconstruct runs in serial on a case with processor*"
+                << " time folders; " << runTime.path()/"processor0"
+                << " has none" << exit(FatalError);
+        }
+        runTime.setTime(times.last(), times.size() - 1);
+        const autoPtr<polyMesh> mesh = readMeshIfPresent(runTime);
+        const demCase dem(runTime, mesh.get());    // merges the processors'
+        dem.write();
+        Info<< "DEM state of time " << runTime.timeName()
+            << " written to " << runTime.timePath()/"demState" << nl;
+    }
+    else
+    {
+        const autoPtr<polyMesh> mesh = readMeshIfPresent(runTime);
+        demCase dem(runTime, mesh.get());
+        dem.runAlone(runTime);
+    }
 
     Info<< "End" << nl << endl;
     return 0;
