@@ -779,7 +779,13 @@ void demCase::report(Ostream& os) const
     }
     if (decomposition_)
     {
-        line<< ", processors: halo copies "
+        // How the processors share the work: owned and awake particles
+        const label owned = label(system.particles().nOwned());
+        const label awake = owned - label(system.nAsleep());
+        line<< ", processors: owned " << returnReduce(owned, minOp<label>())
+            << "-" << returnReduce(owned, maxOp<label>()) << ", awake "
+            << returnReduce(awake, minOp<label>()) << "-"
+            << returnReduce(awake, maxOp<label>()) << ", halo copies "
             << returnReduce(label(decomposition_->nHalo()), sumOp<label>())
             << ", migrations "
             << returnReduce(label(decomposition_->nMigrated()), sumOp<label>());
