@@ -558,6 +558,7 @@ bool Decomposition::updateHalo
         {
             continue;
         }
+        send[r].reserve(1 + exportIndex_[r].size()*(sizeof(std::uint32_t) + 9*sizeof(double) + 1));
         ByteWriter w(send[r]);
         w.put(char(rebuild));
         std::vector<char>& sent = sentAsleep_[r];

@@ -12,7 +12,12 @@ Description
     So -1 means outside the mesh, never "the walk got stuck".
 
     particleCellTracker: the cells of particles by id over repeated passes,
-    each searched from the cell it held in the previous pass.
+    each searched from the cell it held in the previous pass. A particle
+    that has moved less than half its clearance in its cell (the distance
+    from where it was found to the nearest face plane) since it was found
+    is still in that cell and is not searched again: a packed bed's
+    particles barely move between passes. (Half: a face that is not quite
+    flat lies off its plane by a little.)
 
 \*---------------------------------------------------------------------------*/
 
@@ -46,6 +51,32 @@ inline label findCellFrom
     return search.findCell(location, -1);
 }
 
+//- The distance from a point in cell celli to the nearest plane of its
+//  faces (through the face centre, normal to the face area); <= 0 if the
+//  point is not inside all of them.
+inline scalar cellClearance
+(
+    const polyMesh& mesh,
+    const label celli,
+    const point& location
+)
+{
+    scalar clearance = GREAT;
+    for (const label facei : mesh.cells()[celli])
+    {
+        // The face area points out of the face's owner
+        const vector& area = mesh.faceAreas()[facei];
+        const scalar side = mesh.faceOwner()[facei] == celli ? 1 : -1;
+        clearance = min
+        (
+            clearance,
+            side*((mesh.faceCentres()[facei] - location) & area)
+           /(mag(area) + VSMALL)
+        );
+    }
+    return clearance;
+}
+
 //- A DEM vector as an OpenFOAM vector.
 inline vector toVector(const dem::Vec3& v)
 {
@@ -56,7 +87,13 @@ inline vector toVector(const dem::Vec3& v)
 class particleCellTracker
 {
     const meshSearch& search_;
-    std::unordered_map<dem::Label, label> previous_, current_;
+    struct Found
+    {
+        label cell;
+        dem::Vec3 position;
+        scalar reach;       // half the clearance there
+    };
+    std::unordered_map<dem::Label, Found> previous_, current_;
 
 public:
 
@@ -70,13 +107,27 @@ public:
     label find(const dem::Label id, const dem::Vec3& x)
     {
         const auto last = previous_.find(id);
+        if (last != previous_.end())
+        {
+            const Found& f = last->second;
+            if ((x - f.position).squaredNorm() < f.reach*f.reach)
+            {
+                current_[id] = f;
+                return f.cell;
+            }
+        }
+        const point location = toVector(x);
         const label celli = findCellFrom
         (
-            search_, toVector(x), last == previous_.end() ? -1 : last->second
+            search_, location, last == previous_.end() ? -1 : last->second.cell
         );
         if (celli >= 0)
         {
-            current_[id] = celli;
+            current_[id] =
+            {
+                celli, x,
+                max(0.5*cellClearance(search_.mesh(), celli, location), 0.0)
+            };
         }
         return celli;
     }

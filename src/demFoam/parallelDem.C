@@ -87,25 +87,27 @@ meshPartition::meshPartition(const polyMesh& mesh)
 
 bool meshPartition::contains(const dem::Vec3& x, dem::Label id)
 {
-    // A particle at rest where it was last found (most of a bed: asleep)
-    // is still there.
+    // A particle still within half its clearance of where it was last
+    // found (or not found: then the reach is zero, only if it has not
+    // moved) keeps its answer.
     const auto last = last_.find(id);
-    if (last != last_.end() && last->second.position == x)
+    if
+    (
+        last != last_.end()
+     && (x - last->second.position).squaredNorm()
+     <= last->second.reach*last->second.reach
+    )
     {
         return last->second.inside;
     }
     const point location = toVector(x);
     const label seed = last == last_.end() ? -1 : last->second.cell;
-    label celli = -1;
-    if (seed >= 0 && mesh_.pointInCell(location, seed, search_.decompMode()))
+    const label celli = findCellFrom(search_, location, seed);
+    last_[id] =
     {
-        celli = seed;
-    }
-    else
-    {
-        celli = findCellFrom(search_, location, seed);
-    }
-    last_[id] = {x, celli >= 0 ? celli : seed, celli >= 0};
+        x, celli >= 0 ? celli : seed, celli >= 0,
+        celli >= 0 ? max(0.5*cellClearance(mesh_, celli, location), 0.0) : 0.0
+    };
     return celli >= 0;
 }
 

@@ -9,11 +9,11 @@ Description
 
     meshPartition: a rank owns the particles whose centre lies in a cell of
     its piece of the decomposed mesh, so a particle is integrated where
-    its voidage and drag are mapped. A particle that has not moved since
-    its last test (asleep) keeps its answer; otherwise the test starts
-    from the cell where the particle was last found (a particle mostly
-    stays in it), then walks and, failing that, searches the octree
-    (cellLocation.H).
+    its voidage and drag are mapped. A particle that has moved less than
+    half its clearance in its cell since its last test (a resting or
+    packed one) keeps its answer; otherwise the search starts from the cell
+    where the particle was last found, walks and, failing that, searches
+    the octree (cellLocation.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -65,6 +65,7 @@ class meshPartition
         dem::Vec3 position;
         label cell;
         bool inside;
+        scalar reach;       // half the clearance in the cell there
     };
     std::unordered_map<dem::Label, Found> last_;
 
