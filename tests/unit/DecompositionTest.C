@@ -149,23 +149,9 @@ Simulation pour(bool sleeping)
     {
         system.setSleep({true, 5e-3, 100, 2e-2});
     }
-    InsertionRegion region;
-    region.lower = Vec3(0, 0, 0.01);
-    region.upper = Vec3(0.1, 0.0707, 0.06);
-    std::vector<SizeClass> mix =
-    {
-        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
-        {"d11", 0.011, 1.0/3, 0}
-    };
-    std::vector<Inserter> inserters;
-    inserters.emplace_back
+    return test::sectorPour
     (
-        "pour", region, mix, 0.3/0.05, 0.0, 0.05, Vec3(0, 0, -0.5), 7
-    );
-    return Simulation
-    (
-        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
-        Vec3::Constant(1)
+        std::move(system), 0.06, 0.3, 0.05, Vec3(0, 0, -0.5), 7
     );
 }
 

@@ -321,24 +321,9 @@ TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
     // middle, and the particles fill the bins next to the seams as densely
     // as the middle, within the statistical scatter of a random packing
     // (20%).
-    System system = test::walledSector(0.1);
-    InsertionRegion region;
-    region.lower = Vec3(0, 0, 0.01);
-    region.upper = Vec3(0.1, 0.0707, 0.08);
-    std::vector<SizeClass> mix =
-    {
-        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
-        {"d11", 0.011, 1.0/3, 0}
-    };
-    std::vector<Inserter> inserters;
-    inserters.emplace_back
+    Simulation sim = test::sectorPour
     (
-        "pour", region, mix, 1.2/0.3, 0.0, 0.3, Vec3::Zero(), 5
-    );
-    Simulation sim
-    (
-        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
-        Vec3::Constant(1)
+        test::walledSector(0.1), 0.08, 1.2, 0.3, Vec3::Zero(), 5
     );
     while (sim.system().time() < 1.0)
     {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "Material.H"
+#include "Simulation.H"
 #include "System.H"
 
 #include <cmath>
@@ -90,6 +91,39 @@ inline System walledSector(double R)
     (
         particleAndWall(p, w), std::move(walls), eighthSector(),
         Vec3(0, 0, -9.81), 0.2*rayleighTime(p, 0.0025), 0.00125
+    );
+}
+
+// The 5/8/11 mm mix (equal mass fractions) poured into the sector of
+// `system` (walledSector) from a box over its floor, z from 0.01 m to top,
+// mass over [0, duration] at the given velocity.
+inline Simulation sectorPour
+(
+    System system,
+    double top,
+    double mass,
+    double duration,
+    const Vec3& velocity,
+    std::uint64_t seed
+)
+{
+    InsertionRegion region;
+    region.lower = Vec3(0, 0, 0.01);
+    region.upper = Vec3(0.1, 0.0707, top);
+    std::vector<SizeClass> mix =
+    {
+        {"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0},
+        {"d11", 0.011, 1.0/3, 0}
+    };
+    std::vector<Inserter> inserters;
+    inserters.emplace_back
+    (
+        "pour", region, mix, mass/duration, 0.0, duration, velocity, seed
+    );
+    return Simulation
+    (
+        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
+        Vec3::Constant(1)
     );
 }
 
