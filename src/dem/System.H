@@ -54,6 +54,12 @@
 // no real vessel allows and which jams the sector. The system therefore
 // keeps an axis core: a cylinder of radius rMax (1/sin(theta/2) - 1) about
 // the axis that particles meet as they would meet another particle.
+//
+// Decomposed (setDecomposition, Decomposition.H), some local particles are
+// halo copies of other ranks' particles: they take part in the contacts
+// of the owned ones but are not integrated, put to sleep or woken here,
+// and pairs of two halo copies are not listed. Rebuilds and force
+// recomputations at the start of a step are then collective.
 #pragma once
 
 #include "CellGrid.H"
