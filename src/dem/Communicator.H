@@ -82,12 +82,6 @@ public:
     virtual void sum(std::vector<double>& values) = 0;
     virtual void max(std::vector<double>& values) = 0;
 
-    bool anyTrue(bool flag)
-    {
-        std::vector<double> v{flag ? 1.0 : 0.0};
-        max(v);
-        return v[0] > 0;
-    }
     double sum(double value)
     {
         std::vector<double> v{value};

@@ -34,6 +34,20 @@ struct Occupancy
     }
 };
 
+// Index of each halo copy by id.
+std::unordered_map<Label, int> haloIndexOf(const ParticleStore& p)
+{
+    std::unordered_map<Label, int> index;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.isHalo(i))
+        {
+            index.emplace(p.id[i], int(i));
+        }
+    }
+    return index;
+}
+
 void putVector(ByteWriter& w, const Vec3& v)
 {
     w.put(v.x()); w.put(v.y()); w.put(v.z());
@@ -229,14 +243,7 @@ void Decomposition::migrate
     system.removeParticles(gone, true);     // they bring their loads
     nMigrated_ += long(gone.size());
     const std::vector<Bytes> received = comm_.allToAll(send);
-    std::unordered_map<Label, int> haloIndex;
-    for (std::size_t i = 0; i < p.nLocal; ++i)
-    {
-        if (p.isHalo(i))
-        {
-            haloIndex.emplace(p.id[i], int(i));
-        }
-    }
+    const std::unordered_map<Label, int> haloIndex = haloIndexOf(p);
     // A migrant this rank had as a halo copy takes the copy's place.
     for (int r = 0; r < nRanks(); ++r)
     {
@@ -296,31 +303,28 @@ void Decomposition::refreshHalo
     }
     const std::vector<Bytes> received = comm_.allToAll(send);
 
-    std::vector<std::size_t> drop;
+    // The copies each rank dropped go first, then the new ones arrive.
+    std::vector<ByteReader> in;
+    in.reserve(received.size());
+    for (const Bytes& bytes : received)
     {
-        std::unordered_map<Label, int> haloIndex;
-        for (std::size_t i = 0; i < p.nLocal; ++i)
+        in.emplace_back(bytes);
+    }
+    const std::unordered_map<Label, int> haloIndex = haloIndexOf(p);
+    std::vector<std::size_t> drop;
+    for (int r = 0; r < nRanks(); ++r)
+    {
+        if (r == rank())
         {
-            if (p.isHalo(i))
-            {
-                haloIndex.emplace(p.id[i], int(i));
-            }
+            continue;
         }
-        for (int r = 0; r < nRanks(); ++r)
+        const std::uint64_t nDropped = in[r].get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < nDropped; ++k)
         {
-            if (r == rank())
+            const auto copy = haloIndex.find(in[r].get<Label>());
+            if (copy != haloIndex.end() && p.haloOwner[copy->second] == r)
             {
-                continue;
-            }
-            ByteReader in(received[r]);
-            const std::uint64_t nDropped = in.get<std::uint64_t>();
-            for (std::uint64_t k = 0; k < nDropped; ++k)
-            {
-                const auto copy = haloIndex.find(in.get<Label>());
-                if (copy != haloIndex.end() && p.haloOwner[copy->second] == r)
-                {
-                    drop.push_back(copy->second);
-                }
+                drop.push_back(copy->second);
             }
         }
     }
@@ -328,17 +332,10 @@ void Decomposition::refreshHalo
     const std::unordered_map<Label, int> none;
     for (int r = 0; r < nRanks(); ++r)
     {
-        if (r == rank())
+        if (r != rank())
         {
-            continue;
+            unpack(p, in[r], r, none, arrived);
         }
-        ByteReader in(received[r]);
-        const std::uint64_t nDropped = in.get<std::uint64_t>();
-        for (std::uint64_t k = 0; k < nDropped; ++k)
-        {
-            in.get<Label>();
-        }
-        unpack(p, in, r, none, arrived);
     }
 }
 
@@ -399,6 +396,7 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
 
     std::vector<char> fast(p.nLocal);
     Bytes occupied(g.size(), 0);        // 1: a particle, 2: a fast one
+    std::vector<std::size_t> occupiedCells;
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
         if (p.isHalo(i))
@@ -406,16 +404,16 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
             continue;
         }
         fast[i] = system.reachOf(i) > 0.5*system.skin();
-        char& o = occupied[occ.cellOf(p.position[i])];
-        o = std::max(o, char(fast[i] ? 2 : 1));
-    }
-    Bytes marks(g.size(), 0);
-    for (std::size_t c = 0; c < g.size(); ++c)
-    {
+        const std::size_t c = occ.cellOf(p.position[i]);
         if (!occupied[c])
         {
-            continue;
+            occupiedCells.push_back(c);
         }
+        occupied[c] = std::max(occupied[c], char(fast[i] ? 2 : 1));
+    }
+    Bytes marks(g.size(), 0);
+    for (const std::size_t c : occupiedCells)
+    {
         const int cx = int(c % g.nx), cy = int((c/g.nx) % g.ny), cz = int(c/(std::size_t(g.nx)*g.ny));
         const int shells = occupied[c] == 2 ? 3 : 2;
         for (int z = std::max(cz - shells, 0); z <= std::min(cz + shells, g.nz - 1); ++z)

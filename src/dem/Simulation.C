@@ -342,22 +342,17 @@ void Simulation::read
             fileNames.at(0), "particles", "read into a system that has particles"
         );
     }
-    std::vector<System::PairSpring> springs;
-    std::vector<Vec3> force, torque, rollingTorque;
-    std::vector<double> rollingLimit;
-    double time = 0;
-    long steps = 0;
+    StateParts parts;
     for (std::size_t f = 0; f < fileNames.size(); ++f)
     {
-        readPart
-        (
-            fileNames[f], particlesOnly, f == 0, springs, force, torque,
-            rollingTorque, rollingLimit, time, steps
-        );
+        readPart(fileNames[f], particlesOnly, f == 0, parts);
     }
-    system_.setPairSprings(springs);
-    system_.setLoads(force, torque, rollingTorque, rollingLimit);
-    system_.setTime(time, steps);
+    system_.setPairSprings(parts.springs);
+    system_.setLoads
+    (
+        parts.force, parts.torque, parts.rollingTorque, parts.rollingLimit
+    );
+    system_.setTime(parts.time, parts.steps);
 }
 
 void Simulation::readPart
@@ -365,15 +360,13 @@ void Simulation::readPart
     const std::string& fileName,
     bool particlesOnly,
     bool first,
-    std::vector<System::PairSpring>& springs,
-    std::vector<Vec3>& force,
-    std::vector<Vec3>& torque,
-    std::vector<Vec3>& rollingTorque,
-    std::vector<double>& rollingLimit,
-    double& time,
-    long& steps
+    StateParts& parts
 )
 {
+    std::vector<Vec3>& force = parts.force;
+    std::vector<Vec3>& torque = parts.torque;
+    std::vector<Vec3>& rollingTorque = parts.rollingTorque;
+    std::vector<double>& rollingLimit = parts.rollingLimit;
     std::ifstream is(fileName);
     if (!is)
     {
@@ -395,10 +388,10 @@ void Simulation::readPart
     is >> partSteps;
     if (first)
     {
-        time = partTime;
-        steps = partSteps;
+        parts.time = partTime;
+        parts.steps = partSteps;
     }
-    else if (partTime != time || partSteps != steps)
+    else if (partTime != parts.time || partSteps != parts.steps)
     {
         throw InputError
         (
@@ -489,7 +482,7 @@ void Simulation::readPart
         is >> s.idA >> s.idB >> s.relativeImage.x() >> s.relativeImage.y()
            >> s.relativeImage.z();
         s.tangentialOverlap = readVec(is);
-        springs.push_back(s);
+        parts.springs.push_back(s);
     }
     if (particlesOnly)
     {

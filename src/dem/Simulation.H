@@ -123,18 +123,23 @@ private:
 
     void drainAndCheck();
     void read(const std::vector<std::string>& fileNames, bool particlesOnly);
+    // What the files of one state add up to before it is set.
+    struct StateParts
+    {
+        std::vector<System::PairSpring> springs;
+        std::vector<Vec3> force, torque, rollingTorque;
+        std::vector<double> rollingLimit;
+        double time = 0;
+        long steps = 0;
+    };
+    // Reads one file of a state into parts (the particles into the
+    // system); the first file gives the time, inserters and ledger start.
     void readPart
     (
         const std::string& fileName,
         bool particlesOnly,
         bool first,
-        std::vector<System::PairSpring>& springs,
-        std::vector<Vec3>& force,
-        std::vector<Vec3>& torque,
-        std::vector<Vec3>& rollingTorque,
-        std::vector<double>& rollingLimit,
-        double& time,
-        long& steps
+        StateParts& parts
     );
 };
 

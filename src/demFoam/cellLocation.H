@@ -84,16 +84,41 @@ inline vector toVector(const dem::Vec3& v)
 }
 
 
+//- Where a particle was found: its cell (-1: outside the mesh), the point,
+//  and how far it may move and still be in that cell (half its clearance
+//  there; 0 outside).
+struct cellFound
+{
+    label cell;
+    dem::Vec3 position;
+    scalar reach;
+
+    bool holds(const dem::Vec3& x) const
+    {
+        return (x - position).squaredNorm() <= reach*reach;
+    }
+};
+
+//- The cell holding x, searched from a seed cell (findCellFrom).
+inline cellFound locate
+(
+    const meshSearch& search,
+    const dem::Vec3& x,
+    const label seedCell
+)
+{
+    const point location = toVector(x);
+    const label celli = findCellFrom(search, location, seedCell);
+    const scalar reach = celli >= 0
+      ? max(0.5*cellClearance(search.mesh(), celli, location), 0.0) : 0.0;
+    return {celli, x, reach};
+}
+
+
 class particleCellTracker
 {
     const meshSearch& search_;
-    struct Found
-    {
-        label cell;
-        dem::Vec3 position;
-        scalar reach;       // half the clearance there
-    };
-    std::unordered_map<dem::Label, Found> previous_, current_;
+    std::unordered_map<dem::Label, cellFound> previous_, current_;
 
 public:
 
@@ -107,29 +132,15 @@ public:
     label find(const dem::Label id, const dem::Vec3& x)
     {
         const auto last = previous_.find(id);
-        if (last != previous_.end())
+        const cellFound found =
+            last != previous_.end() && last->second.holds(x)
+          ? last->second
+          : locate(search_, x, last == previous_.end() ? -1 : last->second.cell);
+        if (found.cell >= 0)
         {
-            const Found& f = last->second;
-            if ((x - f.position).squaredNorm() < f.reach*f.reach)
-            {
-                current_[id] = f;
-                return f.cell;
-            }
+            current_[id] = found;
         }
-        const point location = toVector(x);
-        const label celli = findCellFrom
-        (
-            search_, location, last == previous_.end() ? -1 : last->second.cell
-        );
-        if (celli >= 0)
-        {
-            current_[id] =
-            {
-                celli, x,
-                max(0.5*cellClearance(search_.mesh(), celli, location), 0.0)
-            };
-        }
-        return celli;
+        return found.cell;
     }
 
     //- Ends a pass: the cells found in it seed the next one.

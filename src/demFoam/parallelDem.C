@@ -1,5 +1,4 @@
 #include "parallelDem.H"
-#include "cellLocation.H"
 
 #include "PstreamBuffers.H"
 #include "PstreamCombineReduceOps.H"
@@ -58,57 +57,54 @@ std::vector<dem::Bytes> pstreamCommunicator::allGather(const dem::Bytes& mine)
 }
 
 
-void pstreamCommunicator::sum(std::vector<double>& values)
+namespace
+{
+
+// values combined element-wise over the processors with op, on every one
+template<class CombineOp>
+void combine(std::vector<double>& values, const CombineOp& op)
 {
     List<scalar> list(label(values.size()));
     std::copy(values.begin(), values.end(), list.begin());
-    Pstream::listCombineGather(list, plusEqOp<scalar>());
+    Pstream::listCombineGather(list, op);
     Pstream::listCombineScatter(list);
     std::copy(list.begin(), list.end(), values.begin());
+}
+
+} // namespace
+
+
+void pstreamCommunicator::sum(std::vector<double>& values)
+{
+    combine(values, plusEqOp<scalar>());
 }
 
 
 void pstreamCommunicator::max(std::vector<double>& values)
 {
-    List<scalar> list(label(values.size()));
-    std::copy(values.begin(), values.end(), list.begin());
-    Pstream::listCombineGather(list, maxEqOp<scalar>());
-    Pstream::listCombineScatter(list);
-    std::copy(list.begin(), list.end(), values.begin());
+    combine(values, maxEqOp<scalar>());
 }
 
 
 meshPartition::meshPartition(const polyMesh& mesh)
 :
-    mesh_(mesh),
     search_(mesh)
 {}
 
 
 bool meshPartition::contains(const dem::Vec3& x, dem::Label id)
 {
-    // A particle still within half its clearance of where it was last
-    // found (or not found: then the reach is zero, only if it has not
-    // moved) keeps its answer.
+    // A particle still within half its clearance of where it was found
+    // (or, outside this piece, where it has not moved) keeps its answer.
     const auto last = last_.find(id);
-    if
-    (
-        last != last_.end()
-     && (x - last->second.position).squaredNorm()
-     <= last->second.reach*last->second.reach
-    )
+    if (last != last_.end() && last->second.holds(x))
     {
-        return last->second.inside;
+        return last->second.cell >= 0;
     }
-    const point location = toVector(x);
-    const label seed = last == last_.end() ? -1 : last->second.cell;
-    const label celli = findCellFrom(search_, location, seed);
-    last_[id] =
-    {
-        x, celli >= 0 ? celli : seed, celli >= 0,
-        celli >= 0 ? max(0.5*cellClearance(mesh_, celli, location), 0.0) : 0.0
-    };
-    return celli >= 0;
+    const cellFound found =
+        locate(search_, x, last == last_.end() ? -1 : last->second.cell);
+    last_[id] = found;
+    return found.cell >= 0;
 }
 
 } // End namespace Foam

@@ -24,6 +24,7 @@ Description
 #include "polyMesh.H"
 
 #include "Decomposition.H"
+#include "cellLocation.H"
 
 #include <unordered_map>
 
@@ -55,19 +56,9 @@ class meshPartition
 :
     public dem::Partition
 {
-    const polyMesh& mesh_;
     meshSearch search_;
-    // Where each particle was tested last, whether it was in this piece
-    // of the mesh there, and the cell it was last found in (the seed of
-    // the next search; -1: none)
-    struct Found
-    {
-        dem::Vec3 position;
-        label cell;
-        bool inside;
-        scalar reach;       // half the clearance in the cell there
-    };
-    std::unordered_map<dem::Label, Found> last_;
+    // Where each particle was tested last (cellLocation.H)
+    std::unordered_map<dem::Label, cellFound> last_;
 
 public:
 
