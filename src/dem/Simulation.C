@@ -209,10 +209,13 @@ MassLedger Simulation::ledger() const
 void Simulation::writeState(const std::string& fileName)
 {
     system_.checkpoint();
-    std::ofstream os(fileName);
+    // Written beside and renamed into place, so a run stopped while writing
+    // leaves no truncated state: the file is whole or not there
+    const std::string partial = fileName + ".writing";
+    std::ofstream os(partial);
     if (!os)
     {
-        throw InputError(fileName, "", "cannot open for writing");
+        throw InputError(fileName, "", "cannot open " + partial + " for writing");
     }
     const ParticleStore& p = system_.particles();
     os << stateHeader << '\n'
@@ -284,7 +287,8 @@ void Simulation::writeState(const std::string& fileName)
     {
         os << sink.name << ' ' << sink.count << ' ' << hex(sink.mass) << '\n';
     }
-    if (!os)
+    os.close();
+    if (!os || std::rename(partial.c_str(), fileName.c_str()) != 0)
     {
         throw InputError(fileName, "", "write failed");
     }

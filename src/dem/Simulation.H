@@ -92,7 +92,8 @@ public:
     // storage order with their last forces, contact springs, inserters,
     // sinks and ledger. Writing makes this instant a restart point
     // (System::checkpoint), so a run continued after writing and a run
-    // restarted from the file take bit-identical paths.
+    // restarted from the file take bit-identical paths. The file appears
+    // whole (written as fileName.writing, then renamed) or not at all.
     //
     // Decomposed, each processor writes the particles it owns; reading
     // several files (the processors' states of one time) merges them.

@@ -623,6 +623,16 @@ void demCase::restart()
             << " particles)" << endl;
         return;
     }
+    // A written time later than the start without a state: a run stopped
+    // while it wrote that time. Starting it from initialState would lose
+    // everything since.
+    if (runTime_.value() > 0 && isDir(runTime_.timePath()))
+    {
+        FatalErrorInFunction
+            << "time folder " << runTime_.timePath() << " has no demState"
+            << " (a run stopped while writing it?): remove it to continue"
+            << " from the written time before it" << exit(FatalError);
+    }
     const dictionary& dict = properties_;
     if (dict.found("initialState"))
     {
