@@ -39,7 +39,7 @@
 #pragma once
 
 #include "Material.H"
-#include "Types.H"
+#include "Plain3.H"
 
 #include <cmath>
 
@@ -49,46 +49,51 @@ namespace dem
 // What the caller knows of a touching pair.
 struct ContactKinematics
 {
-    Vec3 normal;            // unit, from j to i
+    Plain3 normal;          // unit, from j to i
     double overlap;         // > 0
     double effectiveRadius; // R*
     double effectiveMass;   // m*
     double armI;            // Ri, lever of the contact point on i
     double armJ;            // Rj, 0 for a wall
     double rollingArm;      // Rr: 2 R* for two particles, Ri for a wall
-    Vec3 contactVelocity;   // vc, see above
-    Vec3 relativeSpin;      // wi - wj
+    Plain3 contactVelocity; // vc, see above
+    Plain3 relativeSpin;    // wi - wj
 };
 
 // Forces and torques of one contact.
 struct ContactLoad
 {
-    Vec3 forceOnI;          // the force on j is -forceOnI
-    Vec3 torqueOnI;
-    Vec3 torqueOnJ;
-    Vec3 rollingTorqueOnI;
-    Vec3 rollingTorqueOnJ;
+    Plain3 forceOnI;        // the force on j is -forceOnI
+    Plain3 torqueOnI;
+    Plain3 torqueOnJ;
+    Plain3 rollingTorqueOnI;
+    Plain3 rollingTorqueOnJ;
     double rollingLimit;    // mu_r |Fn| Rr, also when nothing rolls
     double normalForce;     // |Fn| after the clamp
 };
 
 // Inlined into the contact loops: a call per contact costs more than the
-// force itself.
+// force itself. Free of branches, so that a loop over many contacts
+// (PairContactBlock.C) runs several of them at once in SIMD lanes: both
+// sides of each choice are computed and one is selected, with the
+// operands of the side not taken made harmless (no 0/0) for callers
+// compiled with trapping floating-point exceptions. The results are those
+// of the branching form, bit for bit.
 inline __attribute__((always_inline)) void hertzMindlin
 (
     const PairCoefficients& c,
     const ContactKinematics& k,
     double dt,
-    Vec3& tangentialOverlap,
+    Plain3& tangentialOverlap,
     ContactLoad& load
 )
 {
-    const Vec3& n = k.normal;
+    const Plain3& n = k.normal;
     const double rootRd = std::sqrt(k.effectiveRadius*k.overlap);
 
     // Normal
     const double sn = 2*c.effectiveYoungs*rootRd;
-    const double normalSpeed = k.contactVelocity.dot(n);
+    const double normalSpeed = dot(k.contactVelocity, n);
     const double dampingFactor = -2*std::sqrt(5.0/6.0)*c.dampingBeta;
     const double cn = dampingFactor*std::sqrt(sn*k.effectiveMass);
     const double fnMag = std::max
@@ -99,62 +104,58 @@ inline __attribute__((always_inline)) void hertzMindlin
 
     // Tangential: turn the spring into the current tangent plane, keeping
     // its length, then add this step's tangential displacement.
-    const Vec3 vt = k.contactVelocity - normalSpeed*n;
-    const double oldLength2 = tangentialOverlap.squaredNorm();
-    if (oldLength2 > 0)
-    {
-        tangentialOverlap -= tangentialOverlap.dot(n)*n;
-        const double newLength2 = tangentialOverlap.squaredNorm();
-        if (newLength2 > 0)
-        {
-            tangentialOverlap *= std::sqrt(oldLength2/newLength2);
-        }
-    }
-    tangentialOverlap += vt*dt;
+    const Plain3 vt = k.contactVelocity - normalSpeed*n;
+    const Plain3& oldSpring = tangentialOverlap;
+    const double oldLength2 = squaredNorm(oldSpring);
+    const Plain3 turned = oldSpring - dot(oldSpring, n)*n;
+    const double newLength2 = squaredNorm(turned);
+    const bool keepLength = oldLength2 > 0 && newLength2 > 0;
+    const double lengthScale = select
+    (
+        keepLength, std::sqrt(oldLength2/select(keepLength, newLength2, 1)), 1
+    );
+    const Plain3 spring = turned*lengthScale + vt*dt;
 
     const double st = 8*c.effectiveShear*rootRd;
     const double ct = cn*c.tangentialDampingRatio;  // sqrt(St/Sn) cn
     const double ftLimit = c.slidingFriction*fnMag;
-    Vec3 ft = -st*tangentialOverlap;
-    const double springMag2 = ft.squaredNorm();
-    if (springMag2 > ftLimit*ftLimit)
-    {
-        // Sliding: the spring is put back on the Coulomb cone.
-        ft *= ftLimit/std::sqrt(springMag2);
-        tangentialOverlap = -ft/st;
-    }
-    else
-    {
-        // Sticking: spring plus damping, capped at the Coulomb limit
-        // without storing the damping part in the spring (that would turn
-        // dissipated work into elastic energy and let a resting heap creep).
-        ft -= ct*vt;
-        const double ftMag2 = ft.squaredNorm();
-        if (ftMag2 > ftLimit*ftLimit)
-        {
-            ft *= ftLimit/std::sqrt(ftMag2);
-        }
-    }
+    const double ftLimit2 = ftLimit*ftLimit;
+    const Plain3 springForce = -st*spring;
+    const double springMag2 = squaredNorm(springForce);
+
+    // Sliding: the spring is put back on the Coulomb cone.
+    const bool sliding = springMag2 > ftLimit2;
+    const Plain3 slidingForce =
+        springForce*(ftLimit/std::sqrt(select(sliding, springMag2, 1)));
+
+    // Sticking: spring plus damping, capped at the Coulomb limit without
+    // storing the damping part in the spring (that would turn dissipated
+    // work into elastic energy and let a resting heap creep).
+    const Plain3 stickingForce = springForce - ct*vt;
+    const double stickingMag2 = squaredNorm(stickingForce);
+    const bool capped = stickingMag2 > ftLimit2;
+    const double capScale = select
+    (
+        capped, ftLimit/std::sqrt(select(capped, stickingMag2, 1)), 1
+    );
+
+    const Plain3 ft = select(sliding, slidingForce, stickingForce*capScale);
+    tangentialOverlap = select(sliding, -slidingForce/st, spring);
 
     load.forceOnI = fnMag*n + ft;
-    const Vec3 nCrossFt = n.cross(ft);
+    const Plain3 nCrossFt = cross(n, ft);
     load.torqueOnI = -k.armI*nCrossFt;
     load.torqueOnJ = -k.armJ*nCrossFt;
     load.normalForce = fnMag;
 
     // Rolling friction
     load.rollingLimit = c.rollingFriction*fnMag*k.rollingArm;
-    const double spin = k.relativeSpin.norm();
-    if (spin > 0 && load.rollingLimit > 0)
-    {
-        load.rollingTorqueOnI = -load.rollingLimit/spin*k.relativeSpin;
-        load.rollingTorqueOnJ = -load.rollingTorqueOnI;
-    }
-    else
-    {
-        load.rollingTorqueOnI.setZero();
-        load.rollingTorqueOnJ.setZero();
-    }
+    const double spin = norm(k.relativeSpin);
+    const bool rolls = spin > 0 && load.rollingLimit > 0;
+    const double torquePerSpin = -load.rollingLimit/select(rolls, spin, 1);
+    load.rollingTorqueOnI =
+        select(rolls, torquePerSpin*k.relativeSpin, Plain3::zero());
+    load.rollingTorqueOnJ = -load.rollingTorqueOnI;
 }
 
 } // namespace dem

@@ -2,6 +2,7 @@
 #include "CellGrid.H"
 #include "Decomposition.H"
 #include "HertzMindlin.H"
+#include "PairContactBlock.H"
 
 #include <algorithm>
 #include <cmath>
@@ -836,61 +837,113 @@ void System::computeForces()
 void System::pairForces()
 {
     ParticleStore& p = particles_;
-    const double dt = timeStep_;
     const bool sleeping = sleep_.enabled;
+    PairContactBlock& block = contactBlock_;
     const std::size_t nPair = pairI_.size();
-    for (std::size_t q = 0; q < nPair; ++q)
+    if (apart_.size() < nPair)
     {
-        const int i = pairI_[q];
-        const int j = pairJ_[q];
-        if (sleeping && p.asleep[i] && p.asleep[j])
+        apart_.resize(nPair);
+    }
+    std::size_t q = 0;
+    while (q < nPair)
+    {
+        // The touching pairs of the next stretch of the list. Branch-free:
+        // whether a listed pair touches is close to a coin toss in a
+        // packed bed, and a mispredicted branch per pair cost more than
+        // its contact force.
+        int nTouching = 0, nApart = 0;
+        for (; q < nPair && nTouching < PairContactBlock::capacity; ++q)
         {
-            continue;
+            const int i = pairI_[q];
+            const int j = pairJ_[q];
+            if (sleeping && p.asleep[i] && p.asleep[j])
+            {
+                continue;
+            }
+            const double radiusSum = p.radius[i] + p.radius[j];
+            const bool touching =
+                (p.position[i] - p.position[j]).squaredNorm()
+              < radiusSum*radiusSum;
+            block.pair[nTouching] = int(q);
+            nTouching += touching;
+            apart_[nApart] = int(q);
+            nApart += !touching;
         }
-        const Vec3 d = p.position[i] - p.position[j];
-        const double ri = p.radius[i], rj = p.radius[j];
-        const double radiusSum = ri + rj;
-        const double distance2 = d.squaredNorm();
-        if (distance2 >= radiusSum*radiusSum)
+        for (int a = 0; a < nApart; ++a)
         {
-            pairSpring_[q].setZero();
-            continue;
+            pairSpring_[apart_[a]].setZero();
         }
-        const double distance = std::sqrt(distance2);
 
-        ContactKinematics k;
-        k.normal = d*(1/distance);
-        k.overlap = radiusSum - distance;
-        k.effectiveRadius = ri*rj/radiusSum;
-        k.effectiveMass = p.mass[i]*p.mass[j]/(p.mass[i] + p.mass[j]);
-        k.armI = ri;
-        k.armJ = rj;
-        k.rollingArm = 2*k.effectiveRadius;
-        k.contactVelocity = p.velocity[i] - p.velocity[j]
-          - (ri*p.angularVelocity[i] + rj*p.angularVelocity[j])
-           .cross(k.normal);
-        k.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
-
-        ContactLoad load;
-        hertzMindlin
-        (
-            materials_.pair(p.material[i], p.material[j]), k, dt,
-            pairSpring_[q], load
-        );
-        if (sleep_.enabled)
+        block.size = nTouching;
+        for (int c = 0; c < nTouching; ++c)
         {
-            noteContact(i, j, k.contactVelocity.squaredNorm());
+            const int pq = block.pair[c];
+            const int i = pairI_[pq];
+            const int j = pairJ_[pq];
+            const Vec3 d = p.position[i] - p.position[j];
+            const double ri = p.radius[i], rj = p.radius[j];
+            block.dx[c] = d.x();
+            block.dy[c] = d.y();
+            block.dz[c] = d.z();
+            block.distance2[c] = d.squaredNorm();
+            block.radiusI[c] = ri;
+            block.radiusJ[c] = rj;
+            block.massI[c] = p.mass[i];
+            block.massJ[c] = p.mass[j];
+            const Vec3 v = p.velocity[i] - p.velocity[j];
+            block.vx[c] = v.x();
+            block.vy[c] = v.y();
+            block.vz[c] = v.z();
+            const Vec3& wi = p.angularVelocity[i];
+            const Vec3& wj = p.angularVelocity[j];
+            const Vec3 armSpin = ri*wi + rj*wj;
+            block.armSpinX[c] = armSpin.x();
+            block.armSpinY[c] = armSpin.y();
+            block.armSpinZ[c] = armSpin.z();
+            const Vec3 spin = wi - wj;
+            block.spinX[c] = spin.x();
+            block.spinY[c] = spin.y();
+            block.spinZ[c] = spin.z();
+            const Vec3& spring = pairSpring_[pq];
+            block.springX[c] = spring.x();
+            block.springY[c] = spring.y();
+            block.springZ[c] = spring.z();
+            const PairCoefficients& pc =
+                materials_.pair(p.material[i], p.material[j]);
+            block.youngs[c] = pc.effectiveYoungs;
+            block.shear[c] = pc.effectiveShear;
+            block.beta[c] = pc.dampingBeta;
+            block.dampingRatio[c] = pc.tangentialDampingRatio;
+            block.sliding[c] = pc.slidingFriction;
+            block.rolling[c] = pc.rollingFriction;
         }
-        p.force[i] += load.forceOnI;
-        p.torque[i] += load.torqueOnI;
-        p.rollingTorque[i] += load.rollingTorqueOnI;
-        p.rollingLimit[i] += load.rollingLimit;
-        if (pairReaction_[q])
+
+        block.evaluate(timeStep_);
+
+        for (int c = 0; c < block.size; ++c)
         {
-            p.force[j] -= load.forceOnI;
-            p.torque[j] += load.torqueOnJ;
-            p.rollingTorque[j] += load.rollingTorqueOnJ;
-            p.rollingLimit[j] += load.rollingLimit;
+            const int pq = block.pair[c];
+            const int i = pairI_[pq];
+            const int j = pairJ_[pq];
+            pairSpring_[pq] = block.springOf(c);
+            if (sleeping)
+            {
+                noteContact(i, j, block.contactSpeed2[c]);
+            }
+            const Vec3 force = block.forceOf(c);
+            const Vec3 rollingTorque = block.rollingTorqueOf(c);
+            const double rollingLimit = block.rollingLimit[c];
+            p.force[i] += force;
+            p.torque[i] += block.torqueOnIOf(c);
+            p.rollingTorque[i] += rollingTorque;
+            p.rollingLimit[i] += rollingLimit;
+            if (pairReaction_[pq])
+            {
+                p.force[j] -= force;
+                p.torque[j] += block.torqueOnJOf(c);
+                p.rollingTorque[j] -= rollingTorque;
+                p.rollingLimit[j] += rollingLimit;
+            }
         }
     }
 }
@@ -982,22 +1035,24 @@ void System::wallContactForces()
         for (const WallTouchOf& t : touches)
         {
             ContactKinematics k;
-            k.normal = t.touch.normal;
+            k.normal = Plain3(t.touch.normal);
             k.overlap = t.touch.overlap;
             k.effectiveRadius = ri;
             k.effectiveMass = p.mass[i];
             k.armI = ri;
             k.armJ = 0;
             k.rollingArm = ri;
-            k.contactVelocity =
-                p.velocity[i] - ri*p.angularVelocity[i].cross(k.normal);
-            k.relativeSpin = p.angularVelocity[i];
+            k.contactVelocity = Plain3
+            (
+                p.velocity[i] - ri*p.angularVelocity[i].cross(t.touch.normal)
+            );
+            k.relativeSpin = Plain3(p.angularVelocity[i]);
 
-            Vec3 scratch = Vec3::Zero();
-            Vec3& spring = t.slot >= 0 ? h.tangentialOverlap[t.slot] : scratch;
+            Plain3 spring = t.slot >= 0
+              ? Plain3(h.tangentialOverlap[t.slot]) : Plain3::zero();
             if (t.slot >= 0)
             {
-                h.normal[t.slot] = k.normal;
+                h.normal[t.slot] = t.touch.normal;
             }
             ContactLoad load;
             hertzMindlin
@@ -1008,15 +1063,20 @@ void System::wallContactForces()
                 ),
                 k, dt, spring, load
             );
+            if (t.slot >= 0)
+            {
+                h.tangentialOverlap[t.slot] = spring.vec();
+            }
             if (sleep_.enabled)
             {
                 touching_[i] = 1;
             }
-            p.force[i] += load.forceOnI;
-            p.torque[i] += load.torqueOnI;
-            p.rollingTorque[i] += load.rollingTorqueOnI;
+            const Vec3 force = load.forceOnI.vec();
+            p.force[i] += force;
+            p.torque[i] += load.torqueOnI.vec();
+            p.rollingTorque[i] += load.rollingTorqueOnI.vec();
             p.rollingLimit[i] += load.rollingLimit;
-            wallForce_[t.wall] -= load.forceOnI;
+            wallForce_[t.wall] -= force;
         }
     }
 }

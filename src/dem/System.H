@@ -65,6 +65,7 @@
 #include "CellGrid.H"
 #include "Material.H"
 #include "ParticleStore.H"
+#include "PairContactBlock.H"
 #include "PeriodicBoundary.H"
 #include "SpringTable.H"
 #include "WallSet.H"
@@ -253,6 +254,10 @@ private:
     std::vector<int> pairJ_;
     std::vector<char> pairReaction_;
     std::vector<Vec3> pairSpring_;
+    // Scratch of pairForces: the touching pairs of one block, and the
+    // listed pairs apart in the same stretch of the list.
+    PairContactBlock contactBlock_;
+    std::vector<int> apart_;
 
     // Walls each local particle may touch before the next rebuild.
     std::vector<int> nearWallStart_;
