@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Report of benchmarks/coupled-vs-DPMFoam/run: the wall times, their ratio,
+the bed pressure drop of both cases and a PNG of it against time.
+
+Usage: report.py DPMFOAM_CASE BURDENFOAM_CASE SIMULATED_S DPMFOAM_WALL_S BURDENFOAM_WALL_S
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+dpm, ours, simTime, dpmWall, oursWall = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:])
+rho, g, H = 1.2, 9.81, 0.45
+
+def dp(case):
+    """The bed's dynamic pressure drop of every step: time, dp."""
+    def patchMean(name):
+        return np.loadtxt(glob.glob(f"{case}/postProcessing/{name}/0/surfaceFieldValue.dat")[0])
+    bottom, top = patchMean("bottomPressure"), patchMean("topPressure")
+    n = min(len(bottom), len(top))
+    return bottom[:n, 0], rho*(bottom[:n, 1] - top[:n, 1]) - rho*g*H
+
+def secondHalfMean(case):
+    """dp averaged over the second half of the run (the first holds the
+    start of the flow and the initial cloud settling), and at its end."""
+    t, p = dp(case)
+    return p[t > 0.5*simTime].mean(), p[-1]
+
+(dpDpm, lastDpm), (dpOurs, lastOurs) = secondHalfMean(dpm), secondHalfMean(ours)
+timing = [l for l in open(f"{ours}/log.burdenFoam") if l.startswith("Timing of")][-1].strip()
+print(f"simulated time {simTime} s (CFD step 2e-5 s)")
+print(f"DPMFoam:    wall {dpmWall:8.1f} s, {dpmWall/simTime:10.0f} s per simulated s, "
+      f"bed dp {dpDpm:8.2f} Pa (mean over the second half; last step {lastDpm:.2f})")
+print(f"burdenFoam: wall {oursWall:8.1f} s, {oursWall/simTime:10.0f} s per simulated s, "
+      f"bed dp {dpOurs:8.2f} Pa (mean over the second half; last step {lastOurs:.2f})")
+print(f"speed ratio DPMFoam/burdenFoam {dpmWall/oursWall:.2f} (target 20); "
+      f"dp difference {100*(dpOurs - dpDpm)/dpDpm:+.1f}% (target 5%)")
+print(f"burdenFoam split: {timing}")
+quiet = (0.002, min(0.01, simTime))
+if simTime > quiet[0]:
+    # Before the cloud reaches the plate the flow is steady: a window free
+    # of the bubbling's step-to-step scatter.
+    def windowMean(case):
+        t, p = dp(case)
+        return p[(t > quiet[0]) & (t <= quiet[1])].mean()
+    quietDpm, quietOurs = windowMean(dpm), windowMean(ours)
+    print(f"bed dp over {quiet[0]}-{quiet[1]} s: DPMFoam {quietDpm:.1f} Pa, "
+          f"burdenFoam {quietOurs:.1f} Pa ({100*(quietOurs - quietDpm)/quietDpm:+.1f}%)")
+print(f"(buoyant bed weight over the cross-section: "
+      f"{24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15):.1f} Pa)")
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+figure, axes = plt.subplots(figsize=(8, 4.5))
+window = 50   # steps: 1 ms
+for case, label, colour in ((dpm, "DPMFoam", "tab:blue"), (ours, "burdenFoam", "tab:orange")):
+    t, p = dp(case)
+    axes.plot(t, p, color=colour, lw=0.3, alpha=0.3)
+    mean = np.convolve(p, np.ones(window)/window, "valid")
+    axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)")
+weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)
+axes.axhline(weight, color="k", ls="--", lw=0.8, label="buoyant bed weight / area")
+axes.set_xlabel("simulated time [s]")
+axes.set_ylabel("bed pressure drop [Pa]")
+axes.set_ylim(0, 1.5*weight)
+axes.legend(fontsize=8, loc="lower right")
+axes.set_title("Goldschmidt column, 24,750 spheres of 2.5 mm, 1.875 m/s")
+figure.tight_layout()
+png = os.path.join(os.path.dirname(os.path.abspath(dpm)), "pressureDrop.png")
+figure.savefig(png, dpi=120)
+print(f"pressure drop against time of both: {png}")
