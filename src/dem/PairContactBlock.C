@@ -84,12 +84,12 @@ WIDEST_SIMD_CLONES void PairContactBlock::evaluate(double dt)
         k.relativeSpin = Plain3(spinX[c], spinY[c], spinZ[c]);
 
         PairCoefficients coefficients;
-        coefficients.effectiveYoungs = youngs[c];
-        coefficients.effectiveShear = shear[c];
-        coefficients.dampingBeta = beta[c];
-        coefficients.tangentialDampingRatio = dampingRatio[c];
-        coefficients.slidingFriction = sliding[c];
-        coefficients.rollingFriction = rolling[c];
+        coefficients.effectiveYoungs = effectiveYoungs[c];
+        coefficients.effectiveShear = effectiveShear[c];
+        coefficients.dampingBeta = dampingBeta[c];
+        coefficients.tangentialDampingRatio = tangentialDampingRatio[c];
+        coefficients.slidingFriction = slidingFriction[c];
+        coefficients.rollingFriction = rollingFriction[c];
 
         Plain3 spring(springX[c], springY[c], springZ[c]);
         ContactLoad load;

@@ -13,6 +13,7 @@
 // bit for bit.
 #pragma once
 
+#include "Material.H"
 #include "Types.H"
 
 namespace dem
@@ -35,8 +36,10 @@ struct PairContactBlock
     double armSpinX[capacity], armSpinY[capacity], armSpinZ[capacity];
     double spinX[capacity], spinY[capacity], spinZ[capacity];
     double springX[capacity], springY[capacity], springZ[capacity];
-    double youngs[capacity], shear[capacity], beta[capacity];
-    double dampingRatio[capacity], sliding[capacity], rolling[capacity];
+    double effectiveYoungs[capacity], effectiveShear[capacity];
+    double dampingBeta[capacity];
+    double tangentialDampingRatio[capacity];
+    double slidingFriction[capacity], rollingFriction[capacity];
 
     // Evaluated: the loads, the new spring (in spring*), and |vc|^2 for
     // the sleeping rules.
@@ -47,7 +50,15 @@ struct PairContactBlock
     double rollingLimit[capacity];
     double contactSpeed2[capacity];
 
-    bool full() const { return size == capacity; }
+    void setCoefficients(int c, const PairCoefficients& pc)
+    {
+        effectiveYoungs[c] = pc.effectiveYoungs;
+        effectiveShear[c] = pc.effectiveShear;
+        dampingBeta[c] = pc.dampingBeta;
+        tangentialDampingRatio[c] = pc.tangentialDampingRatio;
+        slidingFriction[c] = pc.slidingFriction;
+        rollingFriction[c] = pc.rollingFriction;
+    }
 
     Vec3 springOf(int c) const
     {

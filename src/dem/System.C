@@ -908,14 +908,10 @@ void System::pairForces()
             block.springX[c] = spring.x();
             block.springY[c] = spring.y();
             block.springZ[c] = spring.z();
-            const PairCoefficients& pc =
-                materials_.pair(p.material[i], p.material[j]);
-            block.youngs[c] = pc.effectiveYoungs;
-            block.shear[c] = pc.effectiveShear;
-            block.beta[c] = pc.dampingBeta;
-            block.dampingRatio[c] = pc.tangentialDampingRatio;
-            block.sliding[c] = pc.slidingFriction;
-            block.rolling[c] = pc.rollingFriction;
+            block.setCoefficients
+            (
+                c, materials_.pair(p.material[i], p.material[j])
+            );
         }
 
         block.evaluate(timeStep_);
