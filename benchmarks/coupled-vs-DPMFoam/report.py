@@ -21,13 +21,17 @@ def dp(case):
     n = min(len(bottom), len(top))
     return bottom[:n, 0], rho*(bottom[:n, 1] - top[:n, 1]) - rho*g*H
 
-def secondHalfMean(case):
-    """dp averaged over the second half of the run (the first holds the
-    start of the flow and the initial cloud settling), and at its end."""
-    t, p = dp(case)
-    return p[t > 0.5*simTime].mean(), p[-1]
+def meanOver(series, lo, hi):
+    """dp averaged over the steps with lo < t <= hi."""
+    t, p = series
+    return p[(t > lo) & (t <= hi)].mean()
 
-(dpDpm, lastDpm), (dpOurs, lastOurs) = secondHalfMean(dpm), secondHalfMean(ours)
+series = {case: dp(case) for case in (dpm, ours)}
+weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)   # buoyant, per area
+# The second half of the run: the first holds the start of the flow and the
+# initial cloud settling.
+dpDpm, dpOurs = (meanOver(series[case], 0.5*simTime, simTime) for case in (dpm, ours))
+lastDpm, lastOurs = (series[case][1][-1] for case in (dpm, ours))
 timing = [l for l in open(f"{ours}/log.burdenFoam") if l.startswith("Timing of")][-1].strip()
 print(f"simulated time {simTime} s (CFD step 2e-5 s)")
 print(f"DPMFoam:    wall {dpmWall:8.1f} s, {dpmWall/simTime:10.0f} s per simulated s, "
@@ -37,18 +41,14 @@ print(f"burdenFoam: wall {oursWall:8.1f} s, {oursWall/simTime:10.0f} s per simul
 print(f"speed ratio DPMFoam/burdenFoam {dpmWall/oursWall:.2f} (target 20); "
       f"dp difference {100*(dpOurs - dpDpm)/dpDpm:+.1f}% (target 5%)")
 print(f"burdenFoam split: {timing}")
+# Before the cloud reaches the plate the flow is steady: a window free of
+# the bubbling's step-to-step scatter.
 quiet = (0.002, min(0.01, simTime))
 if simTime > quiet[0]:
-    # Before the cloud reaches the plate the flow is steady: a window free
-    # of the bubbling's step-to-step scatter.
-    def windowMean(case):
-        t, p = dp(case)
-        return p[(t > quiet[0]) & (t <= quiet[1])].mean()
-    quietDpm, quietOurs = windowMean(dpm), windowMean(ours)
+    quietDpm, quietOurs = (meanOver(series[case], *quiet) for case in (dpm, ours))
     print(f"bed dp over {quiet[0]}-{quiet[1]} s: DPMFoam {quietDpm:.1f} Pa, "
           f"burdenFoam {quietOurs:.1f} Pa ({100*(quietOurs - quietDpm)/quietDpm:+.1f}%)")
-print(f"(buoyant bed weight over the cross-section: "
-      f"{24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15):.1f} Pa)")
+print(f"(buoyant bed weight over the cross-section: {weight:.1f} Pa)")
 
 import matplotlib
 matplotlib.use("Agg")
@@ -56,11 +56,10 @@ import matplotlib.pyplot as plt
 figure, axes = plt.subplots(figsize=(8, 4.5))
 window = 50   # steps: 1 ms
 for case, label, colour in ((dpm, "DPMFoam", "tab:blue"), (ours, "burdenFoam", "tab:orange")):
-    t, p = dp(case)
+    t, p = series[case]
     axes.plot(t, p, color=colour, lw=0.3, alpha=0.3)
     mean = np.convolve(p, np.ones(window)/window, "valid")
     axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)")
-weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)
 axes.axhline(weight, color="k", ls="--", lw=0.8, label="buoyant bed weight / area")
 axes.set_xlabel("simulated time [s]")
 axes.set_ylabel("bed pressure drop [Pa]")

@@ -14,7 +14,6 @@
 // build's baseline, and the loader picks the widest the processor has
 // (GCC's target_clones): 8, 4 or 2 contacts per instruction.
 #include "PairContactBlock.H"
-#include "HertzMindlin.H"
 
 #if defined(__x86_64__)
 #include <xmmintrin.h>
@@ -67,49 +66,16 @@ WIDEST_SIMD_CLONES void PairContactBlock::evaluate(double dt)
     const int n = size;   // a local bound: the stores cannot change it
     for (int c = 0; c < n; ++c)
     {
-        const double distance = std::sqrt(distance2[c]);
-        const double ri = radiusI[c], rj = radiusJ[c];
-        const double radiusSum = ri + rj;
-
-        ContactKinematics k;
-        k.normal = Plain3(dx[c], dy[c], dz[c])*(1/distance);
-        k.overlap = radiusSum - distance;
-        k.effectiveRadius = ri*rj/radiusSum;
-        k.effectiveMass = massI[c]*massJ[c]/(massI[c] + massJ[c]);
-        k.armI = ri;
-        k.armJ = rj;
-        k.rollingArm = 2*k.effectiveRadius;
-        k.contactVelocity = Plain3(vx[c], vy[c], vz[c])
-          - cross(Plain3(armSpinX[c], armSpinY[c], armSpinZ[c]), k.normal);
-        k.relativeSpin = Plain3(spinX[c], spinY[c], spinZ[c]);
-
-        PairCoefficients coefficients;
-        coefficients.effectiveYoungs = effectiveYoungs[c];
-        coefficients.effectiveShear = effectiveShear[c];
-        coefficients.dampingBeta = dampingBeta[c];
-        coefficients.tangentialDampingRatio = tangentialDampingRatio[c];
-        coefficients.slidingFriction = slidingFriction[c];
-        coefficients.rollingFriction = rollingFriction[c];
-
-        Plain3 spring(springX[c], springY[c], springZ[c]);
+        const ContactKinematics k = kinematicsOf(c);
+        Plain3 newSpring = spring[c];
         ContactLoad load;
-        hertzMindlin(coefficients, k, dt, spring, load);
+        hertzMindlin(coefficientsOf(c), k, dt, newSpring, load);
 
-        springX[c] = spring.x;
-        springY[c] = spring.y;
-        springZ[c] = spring.z;
-        fx[c] = load.forceOnI.x;
-        fy[c] = load.forceOnI.y;
-        fz[c] = load.forceOnI.z;
-        tix[c] = load.torqueOnI.x;
-        tiy[c] = load.torqueOnI.y;
-        tiz[c] = load.torqueOnI.z;
-        tjx[c] = load.torqueOnJ.x;
-        tjy[c] = load.torqueOnJ.y;
-        tjz[c] = load.torqueOnJ.z;
-        rx[c] = load.rollingTorqueOnI.x;
-        ry[c] = load.rollingTorqueOnI.y;
-        rz[c] = load.rollingTorqueOnI.z;
+        spring.set(c, newSpring);
+        force.set(c, load.forceOnI);
+        torqueOnI.set(c, load.torqueOnI);
+        torqueOnJ.set(c, load.torqueOnJ);
+        rollingTorque.set(c, load.rollingTorqueOnI);
         rollingLimit[c] = load.rollingLimit;
         contactSpeed2[c] = squaredNorm(k.contactVelocity);
     }

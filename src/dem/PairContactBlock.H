@@ -13,8 +13,7 @@
 // bit for bit.
 #pragma once
 
-#include "Material.H"
-#include "Types.H"
+#include "HertzMindlin.H"
 
 namespace dem
 {
@@ -23,30 +22,42 @@ struct PairContactBlock
 {
     // 64 contacts of about 40 quantities stay in the L1 cache.
     static constexpr int capacity = 64;
+
+    // A 3-vector per contact, one array per component.
+    struct Lanes3
+    {
+        double x[capacity], y[capacity], z[capacity];
+
+        void set(int c, const Plain3& v)
+        {
+            x[c] = v.x;
+            y[c] = v.y;
+            z[c] = v.z;
+        }
+        void set(int c, const Vec3& v) { set(c, Plain3(v)); }
+        Plain3 operator[](int c) const { return Plain3(x[c], y[c], z[c]); }
+    };
+
     int size = 0;
 
-    // Gathered: the pair, its centre distance, the particles' radii and
+    // Gathered: the pair, d = xi - xj and |d|^2, the particles' radii and
     // masses, vi - vj, Ri wi + Rj wj, wi - wj, the spring, and the
     // materials' coefficients.
     int pair[capacity];
-    double dx[capacity], dy[capacity], dz[capacity], distance2[capacity];
+    Lanes3 separation;
+    double distance2[capacity];
     double radiusI[capacity], radiusJ[capacity];
     double massI[capacity], massJ[capacity];
-    double vx[capacity], vy[capacity], vz[capacity];
-    double armSpinX[capacity], armSpinY[capacity], armSpinZ[capacity];
-    double spinX[capacity], spinY[capacity], spinZ[capacity];
-    double springX[capacity], springY[capacity], springZ[capacity];
+    Lanes3 velocity, armSpin, spin;
+    Lanes3 spring;
     double effectiveYoungs[capacity], effectiveShear[capacity];
     double dampingBeta[capacity];
     double tangentialDampingRatio[capacity];
     double slidingFriction[capacity], rollingFriction[capacity];
 
-    // Evaluated: the loads, the new spring (in spring*), and |vc|^2 for
-    // the sleeping rules.
-    double fx[capacity], fy[capacity], fz[capacity];
-    double tix[capacity], tiy[capacity], tiz[capacity];
-    double tjx[capacity], tjy[capacity], tjz[capacity];
-    double rx[capacity], ry[capacity], rz[capacity];
+    // Evaluated: the loads, the new spring (in spring), and |vc|^2 for the
+    // sleeping rules.
+    Lanes3 force, torqueOnI, torqueOnJ, rollingTorque;
     double rollingLimit[capacity];
     double contactSpeed2[capacity];
 
@@ -60,18 +71,40 @@ struct PairContactBlock
         rollingFriction[c] = pc.rollingFriction;
     }
 
-    Vec3 springOf(int c) const
+    PairCoefficients coefficientsOf(int c) const
     {
-        return Vec3(springX[c], springY[c], springZ[c]);
+        PairCoefficients pc;
+        pc.effectiveYoungs = effectiveYoungs[c];
+        pc.effectiveShear = effectiveShear[c];
+        pc.dampingBeta = dampingBeta[c];
+        pc.tangentialDampingRatio = tangentialDampingRatio[c];
+        pc.slidingFriction = slidingFriction[c];
+        pc.rollingFriction = rollingFriction[c];
+        return pc;
     }
-    Vec3 forceOf(int c) const { return Vec3(fx[c], fy[c], fz[c]); }
-    Vec3 torqueOnIOf(int c) const { return Vec3(tix[c], tiy[c], tiz[c]); }
-    Vec3 torqueOnJOf(int c) const { return Vec3(tjx[c], tjy[c], tjz[c]); }
-    Vec3 rollingTorqueOf(int c) const { return Vec3(rx[c], ry[c], rz[c]); }
 
-    // The contact law for every gathered contact, as the pair-by-pair loop
+    // What the contact law needs of contact c, as the pair-by-pair loop
     // wrote it: normal n = d/|d|, overlap Ri + Rj - |d|, R* = RiRj/(Ri+Rj),
     // m* = mimj/(mi+mj), rolling arm 2R*, vc = vi - vj - (Ri wi + Rj wj) x n.
+    ContactKinematics kinematicsOf(int c) const
+    {
+        const double distance = std::sqrt(distance2[c]);
+        const double ri = radiusI[c], rj = radiusJ[c];
+        const double radiusSum = ri + rj;
+        ContactKinematics k;
+        k.normal = separation[c]*(1/distance);
+        k.overlap = radiusSum - distance;
+        k.effectiveRadius = ri*rj/radiusSum;
+        k.effectiveMass = massI[c]*massJ[c]/(massI[c] + massJ[c]);
+        k.armI = ri;
+        k.armJ = rj;
+        k.rollingArm = 2*k.effectiveRadius;
+        k.contactVelocity = velocity[c] - cross(armSpin[c], k.normal);
+        k.relativeSpin = spin[c];
+        return k;
+    }
+
+    // The contact law for every gathered contact.
     void evaluate(double dt);
 };
 

@@ -882,32 +882,18 @@ void System::pairForces()
             const int j = pairJ_[pq];
             const Vec3 d = p.position[i] - p.position[j];
             const double ri = p.radius[i], rj = p.radius[j];
-            block.dx[c] = d.x();
-            block.dy[c] = d.y();
-            block.dz[c] = d.z();
+            block.separation.set(c, d);
             block.distance2[c] = d.squaredNorm();
             block.radiusI[c] = ri;
             block.radiusJ[c] = rj;
             block.massI[c] = p.mass[i];
             block.massJ[c] = p.mass[j];
-            const Vec3 v = p.velocity[i] - p.velocity[j];
-            block.vx[c] = v.x();
-            block.vy[c] = v.y();
-            block.vz[c] = v.z();
             const Vec3& wi = p.angularVelocity[i];
             const Vec3& wj = p.angularVelocity[j];
-            const Vec3 armSpin = ri*wi + rj*wj;
-            block.armSpinX[c] = armSpin.x();
-            block.armSpinY[c] = armSpin.y();
-            block.armSpinZ[c] = armSpin.z();
-            const Vec3 spin = wi - wj;
-            block.spinX[c] = spin.x();
-            block.spinY[c] = spin.y();
-            block.spinZ[c] = spin.z();
-            const Vec3& spring = pairSpring_[pq];
-            block.springX[c] = spring.x();
-            block.springY[c] = spring.y();
-            block.springZ[c] = spring.z();
+            block.velocity.set(c, Vec3(p.velocity[i] - p.velocity[j]));
+            block.armSpin.set(c, Vec3(ri*wi + rj*wj));
+            block.spin.set(c, Vec3(wi - wj));
+            block.spring.set(c, pairSpring_[pq]);
             block.setCoefficients
             (
                 c, materials_.pair(p.material[i], p.material[j])
@@ -921,22 +907,22 @@ void System::pairForces()
             const int pq = block.pair[c];
             const int i = pairI_[pq];
             const int j = pairJ_[pq];
-            pairSpring_[pq] = block.springOf(c);
+            pairSpring_[pq] = block.spring[c].vec();
             if (sleeping)
             {
                 noteContact(i, j, block.contactSpeed2[c]);
             }
-            const Vec3 force = block.forceOf(c);
-            const Vec3 rollingTorque = block.rollingTorqueOf(c);
+            const Vec3 force = block.force[c].vec();
+            const Vec3 rollingTorque = block.rollingTorque[c].vec();
             const double rollingLimit = block.rollingLimit[c];
             p.force[i] += force;
-            p.torque[i] += block.torqueOnIOf(c);
+            p.torque[i] += block.torqueOnI[c].vec();
             p.rollingTorque[i] += rollingTorque;
             p.rollingLimit[i] += rollingLimit;
             if (pairReaction_[pq])
             {
                 p.force[j] -= force;
-                p.torque[j] += block.torqueOnJOf(c);
+                p.torque[j] += block.torqueOnJ[c].vec();
                 p.rollingTorque[j] -= rollingTorque;
                 p.rollingLimit[j] += rollingLimit;
             }

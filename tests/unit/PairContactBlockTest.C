@@ -1,8 +1,8 @@
 // The block kernel (PairContactBlock.C: SIMD lanes, compiled with its own
 // flags and in one version per instruction set) against hertzMindlin
-// called contact by contact in this file: the same numbers, bit for bit,
-// for sticking, sliding, fresh and rolling contacts, with floating-point
-// traps enabled as OpenFOAM enables them (FOAM_SIGFPE).
+// called contact by contact in this file, on the same kinematics: the same
+// numbers, bit for bit, for sticking, sliding, fresh and rolling contacts,
+// with floating-point traps enabled as OpenFOAM enables them (FOAM_SIGFPE).
 #include "HertzMindlin.H"
 #include "PairContactBlock.H"
 #include "TestScenes.H"
@@ -13,30 +13,6 @@
 #include <random>
 
 using namespace dem;
-
-namespace
-{
-
-// The kinematics the block builds from what it gathered.
-ContactKinematics kinematicsOf(const PairContactBlock& b, int c)
-{
-    const double distance = std::sqrt(b.distance2[c]);
-    const double ri = b.radiusI[c], rj = b.radiusJ[c];
-    ContactKinematics k;
-    k.normal = Plain3(b.dx[c], b.dy[c], b.dz[c])*(1/distance);
-    k.overlap = ri + rj - distance;
-    k.effectiveRadius = ri*rj/(ri + rj);
-    k.effectiveMass = b.massI[c]*b.massJ[c]/(b.massI[c] + b.massJ[c]);
-    k.armI = ri;
-    k.armJ = rj;
-    k.rollingArm = 2*k.effectiveRadius;
-    k.contactVelocity = Plain3(b.vx[c], b.vy[c], b.vz[c])
-      - cross(Plain3(b.armSpinX[c], b.armSpinY[c], b.armSpinZ[c]), k.normal);
-    k.relativeSpin = Plain3(b.spinX[c], b.spinY[c], b.spinZ[c]);
-    return k;
-}
-
-} // namespace
 
 TEST(PairContactBlock, lanesEqualTheScalarKernelBitForBitWithTrapsOn)
 {
@@ -62,9 +38,7 @@ TEST(PairContactBlock, lanesEqualTheScalarKernelBitForBitWithTrapsOn)
             (ri + rj)*(c == 5 ? 1.0 : 1 - 0.01*fraction(random));
         const Vec3 d = distance*direction;
         block.pair[c] = c;
-        block.dx[c] = d.x();
-        block.dy[c] = d.y();
-        block.dz[c] = d.z();
+        block.separation.set(c, d);
         // sqrt((ri + rj)^2) is ri + rj exactly in floating point: an
         // overlap of exactly zero (the touch test lets it through when the
         // square root rounds up).
@@ -73,23 +47,24 @@ TEST(PairContactBlock, lanesEqualTheScalarKernelBitForBitWithTrapsOn)
         block.radiusJ[c] = rj;
         block.massI[c] = 3500*4.0/3.0*M_PI*ri*ri*ri;
         block.massJ[c] = 3500*4.0/3.0*M_PI*rj*rj*rj;
-        block.vx[c] = unit(random);
-        block.vy[c] = unit(random);
-        block.vz[c] = unit(random);
+        block.velocity.set(c, Plain3(unit(random), unit(random), unit(random)));
         // Every fourth contact does not spin, every seventh has a fresh
         // (zero) spring; the springs' lengths span sticking and sliding.
         const double spin = c % 4 == 0 ? 0.0 : 100.0;
-        block.armSpinX[c] = spin*ri*unit(random);
-        block.armSpinY[c] = spin*ri*unit(random);
-        block.armSpinZ[c] = spin*ri*unit(random);
-        block.spinX[c] = spin*unit(random);
-        block.spinY[c] = spin*unit(random);
-        block.spinZ[c] = spin*unit(random);
+        block.armSpin.set
+        (
+            c, spin*ri*Plain3(unit(random), unit(random), unit(random))
+        );
+        block.spin.set
+        (
+            c, spin*Plain3(unit(random), unit(random), unit(random))
+        );
         const double springLength =
             c % 7 == 0 ? 0.0 : 1e-4*std::pow(10.0, -3*fraction(random));
-        block.springX[c] = springLength*unit(random);
-        block.springY[c] = springLength*unit(random);
-        block.springZ[c] = springLength*unit(random);
+        block.spring.set
+        (
+            c, springLength*Plain3(unit(random), unit(random), unit(random))
+        );
         block.setCoefficients(c, pc);
     }
 
@@ -98,8 +73,8 @@ TEST(PairContactBlock, lanesEqualTheScalarKernelBitForBitWithTrapsOn)
     int nSliding = 0, nRolling = 0;
     for (int c = 0; c < block.size; ++c)
     {
-        const ContactKinematics k = kinematicsOf(block, c);
-        Plain3 spring(block.springX[c], block.springY[c], block.springZ[c]);
+        const ContactKinematics k = block.kinematicsOf(c);
+        Plain3 spring = block.spring[c];
         const Plain3 before = spring;
         hertzMindlin(pc, k, dt, spring, expected[c]);
         expectedSpring[c] = spring;
@@ -121,13 +96,13 @@ TEST(PairContactBlock, lanesEqualTheScalarKernelBitForBitWithTrapsOn)
     for (int c = 0; c < block.size; ++c)
     {
         const ContactLoad& e = expected[c];
-        EXPECT_EQ(block.forceOf(c), e.forceOnI.vec()) << "contact " << c;
-        EXPECT_EQ(block.torqueOnIOf(c), e.torqueOnI.vec()) << "contact " << c;
-        EXPECT_EQ(block.torqueOnJOf(c), e.torqueOnJ.vec()) << "contact " << c;
-        EXPECT_EQ(block.rollingTorqueOf(c), e.rollingTorqueOnI.vec())
+        EXPECT_EQ(block.force[c].vec(), e.forceOnI.vec()) << "contact " << c;
+        EXPECT_EQ(block.torqueOnI[c].vec(), e.torqueOnI.vec()) << "contact " << c;
+        EXPECT_EQ(block.torqueOnJ[c].vec(), e.torqueOnJ.vec()) << "contact " << c;
+        EXPECT_EQ(block.rollingTorque[c].vec(), e.rollingTorqueOnI.vec())
             << "contact " << c;
         EXPECT_EQ(block.rollingLimit[c], e.rollingLimit) << "contact " << c;
-        EXPECT_EQ(block.springOf(c), expectedSpring[c].vec())
+        EXPECT_EQ(block.spring[c].vec(), expectedSpring[c].vec())
             << "contact " << c;
     }
 }
