@@ -36,6 +36,27 @@ private:
     Bytes& out_;
 };
 
+// Writes plain values, as ByteWriter does, into a buffer already sized for
+// all of them (for a message written every step: no growth, no zeroing).
+class SizedByteWriter
+{
+public:
+    explicit SizedByteWriter(char* at) : at_(at) {}
+
+    template<class T>
+    void put(const T& value)
+    {
+        static_assert(std::is_standard_layout<T>::value, "plain data only");
+        std::memcpy(at_, &value, sizeof(T));
+        at_ += sizeof(T);
+    }
+
+    const char* at() const { return at_; }
+
+private:
+    char* at_;
+};
+
 // Reads back what a ByteWriter wrote, in the same order.
 class ByteReader
 {
@@ -71,9 +92,22 @@ public:
     virtual int rank() const = 0;
     virtual int size() const = 0;
 
-    // Sends send[r] to rank r (send[rank()] is ignored); returns what each
-    // rank r sent to this one (empty for this rank).
-    virtual std::vector<Bytes> allToAll(const std::vector<Bytes>& send) = 0;
+    // Sends send[r] to rank r (send[rank()] is ignored); received[r] is
+    // then what rank r sent to this one (empty for this rank). Reusing
+    // `received` keeps its buffers: the halo update of every step then
+    // allocates nothing.
+    virtual void allToAll
+    (
+        const std::vector<Bytes>& send,
+        std::vector<Bytes>& received
+    ) = 0;
+
+    std::vector<Bytes> allToAll(const std::vector<Bytes>& send)
+    {
+        std::vector<Bytes> received;
+        allToAll(send, received);
+        return received;
+    }
 
     // Every rank's bytes, by rank.
     virtual std::vector<Bytes> allGather(const Bytes& mine) = 0;

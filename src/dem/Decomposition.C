@@ -48,7 +48,8 @@ std::unordered_map<Label, int> haloIndexOf(const ParticleStore& p)
     return index;
 }
 
-void putVector(ByteWriter& w, const Vec3& v)
+template<class Writer>
+void putVector(Writer& w, const Vec3& v)
 {
     w.put(v.x()); w.put(v.y()); w.put(v.z());
 }
@@ -549,20 +550,31 @@ bool Decomposition::updateHalo
     // Sleeping particles do not move: only the awake, and those that fell
     // asleep or woke since the last message, are sent, by their place in
     // the export list.
-    std::vector<Bytes> send(nRanks());
+    constexpr std::size_t recordBytes =
+        sizeof(std::uint32_t) + 9*sizeof(double) + sizeof(char);
+    haloSend_.resize(nRanks());
     for (int r = 0; r < nRanks(); ++r)
     {
+        Bytes& message = haloSend_[r];
         if (r == rank())
         {
+            message.clear();
             continue;
         }
-        send[r].reserve(1 + exportIndex_[r].size()*(sizeof(std::uint32_t) + 9*sizeof(double) + 1));
-        ByteWriter w(send[r]);
-        w.put(char(rebuild));
+        const std::vector<int>& exports = exportIndex_[r];
         std::vector<char>& sent = sentAsleep_[r];
-        for (std::size_t k = 0; k < exportIndex_[r].size(); ++k)
+        std::size_t nRecords = 0;
+        for (std::size_t k = 0; k < exports.size(); ++k)
         {
-            const int i = exportIndex_[r][k];
+            nRecords += !(p.asleep[exports[k]] && sent[k]);
+        }
+        // (resized, not cleared first: only a growth is zeroed)
+        message.resize(1 + nRecords*recordBytes);
+        SizedByteWriter w(message.data());
+        w.put(char(rebuild));
+        for (std::size_t k = 0; k < exports.size(); ++k)
+        {
+            const int i = exports[k];
             if (p.asleep[i] && sent[k])
             {
                 continue;
@@ -575,14 +587,14 @@ bool Decomposition::updateHalo
             sent[k] = p.asleep[i];
         }
     }
-    const std::vector<Bytes> received = comm_.allToAll(send);
+    comm_.allToAll(haloSend_, haloReceived_);
     for (int r = 0; r < nRanks(); ++r)
     {
         if (r == rank())
         {
             continue;
         }
-        ByteReader in(received[r]);
+        ByteReader in(haloReceived_[r]);
         rebuild = in.get<char>() || rebuild;
         while (!in.done())
         {

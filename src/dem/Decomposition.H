@@ -113,6 +113,9 @@ private:
     std::vector<std::vector<int>> importIndex_;
     // Per rank and export: the sleep flag its halo copy has now.
     std::vector<std::vector<char>> sentAsleep_;
+    // The halo update's messages, kept so their buffers are reused.
+    std::vector<Bytes> haloSend_;
+    std::vector<Bytes> haloReceived_;
     // Springs of particles distribute removed, until the first exchange.
     std::vector<System::PairSpring> held_;
     std::size_t nHalo_ = 0;

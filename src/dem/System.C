@@ -748,8 +748,9 @@ void System::step()
     bool rebuildNow = !listValid_, recompute = !forcesValid_;
     if (decomposition_)
     {
+        // (summed: one round of messages for the two)
         std::vector<double> flags{double(rebuildNow), double(recompute)};
-        decomposition_->communicator().max(flags);
+        decomposition_->communicator().sum(flags);
         rebuildNow = flags[0] > 0;
         recompute = flags[1] > 0;
     }

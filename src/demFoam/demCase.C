@@ -146,7 +146,7 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh)
     contactTime_(0),
     impactSpeed_(0),
     wallClockStart_(std::chrono::steady_clock::now()),
-    lastReport_{0, runTime.value(), 0, 0}
+    lastReport_{0, runTime.value(), 0, 0, 0}
 {
     if (mesh)
     {
@@ -755,7 +755,15 @@ void demCase::report(Ostream& os) const
     const double left = remaining > 1e-9 ? remaining : 0.0;
     const double eta = simulated > 0 ? wallInterval*left/simulated : 0;
     const long rebuilds = system.nRebuilds() - lastReport_.rebuilds;
-    lastReport_ = {wall, system.time(), system.stepCount(), system.nRebuilds()};
+    const double communication =
+        communicator_ ? communicator_->seconds() : 0.0;
+    const double communicationShare = wallInterval > 0
+      ? (communication - lastReport_.communication)/wallInterval : 0;
+    lastReport_ =
+    {
+        wall, system.time(), system.stepCount(), system.nRebuilds(),
+        communication
+    };
     const double dt = system.timeStep();
 
     std::ostringstream line;
@@ -767,7 +775,8 @@ void demCase::report(Ostream& os) const
     line<< "DEM: t = " << system.time() << " s, particles "
         << ledger.presentCount << " (" << nAsleep
         << " asleep), " << stepsPerSecond
-        << " steps/s";
+        << " steps/s, listed pairs "
+        << returnReduce(label(system.nPairs()), sumOp<label>());
     if (rebuilds > 0)
     {
         line<< " (" << double(steps)/rebuilds << " per list build)";
@@ -795,8 +804,14 @@ void demCase::report(Ostream& os) const
         line<< ", processors: owned " << returnReduce(owned, minOp<label>())
             << "-" << returnReduce(owned, maxOp<label>()) << ", awake "
             << returnReduce(awake, minOp<label>()) << "-"
-            << returnReduce(awake, maxOp<label>()) << ", halo copies "
+            << returnReduce(awake, maxOp<label>()) << ", listed pairs "
+            << returnReduce(label(system.nPairs()), minOp<label>()) << "-"
+            << returnReduce(label(system.nPairs()), maxOp<label>())
+            << ", halo copies "
             << returnReduce(label(decomposition_->nHalo()), sumOp<label>())
+            << ", in communication "
+            << 100*returnReduce(communicationShare, minOp<scalar>()) << "-"
+            << 100*returnReduce(communicationShare, maxOp<scalar>()) << "%"
             << ", migrations "
             << returnReduce(label(decomposition_->nMigrated()), sumOp<label>());
     }

@@ -64,7 +64,12 @@ class demCase
     double contactTime_;
     double impactSpeed_;
     std::chrono::steady_clock::time_point wallClockStart_;
-    struct ReportPoint { double wall, time; long steps, rebuilds; };
+    struct ReportPoint
+    {
+        double wall, time;
+        long steps, rebuilds;
+        double communication;   // wall time in collective operations
+    };
     mutable ReportPoint lastReport_;     // rates are over the last interval
 
     void read();

@@ -1,48 +1,59 @@
 #include "parallelDem.H"
 
-#include "PstreamBuffers.H"
 #include "PstreamCombineReduceOps.H"
 
 namespace Foam
 {
 
-std::vector<dem::Bytes> pstreamCommunicator::allToAll
+void pstreamCommunicator::allToAll
 (
-    const std::vector<dem::Bytes>& send
+    const std::vector<dem::Bytes>& send,
+    std::vector<dem::Bytes>& received
 )
 {
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    const timed clock(seconds_);
+    labelList sendSizes(size(), Zero);
+    for (int r = 0; r < size(); ++r)
+    {
+        if (r != rank())
+        {
+            sendSizes[r] = label(send[r].size());
+        }
+    }
+    labelList receiveSizes(size(), Zero);
+    UPstream::allToAll(sendSizes, receiveSizes);
+
+    received.resize(size());
+    received[rank()].clear();
+    const label firstRequest = UPstream::nRequests();
     for (int r = 0; r < size(); ++r)
     {
         if (r == rank())
         {
             continue;
         }
-        UOPstream os(r, buffers);
-        os << label(send[r].size());
-        if (!send[r].empty())
+        received[r].resize(receiveSizes[r]);
+        if (receiveSizes[r] > 0)
         {
-            os.write(send[r].data(), std::streamsize(send[r].size()));
+            UIPstream::read
+            (
+                UPstream::commsTypes::nonBlocking, r,
+                received[r].data(), std::streamsize(receiveSizes[r])
+            );
         }
     }
-    buffers.finishedSends();
-    std::vector<dem::Bytes> received(size());
     for (int r = 0; r < size(); ++r)
     {
-        if (r == rank())
+        if (r != rank() && sendSizes[r] > 0)
         {
-            continue;
-        }
-        UIPstream is(r, buffers);
-        label n = 0;
-        is >> n;
-        received[r].resize(n);
-        if (n > 0)
-        {
-            is.read(received[r].data(), std::streamsize(n));
+            UOPstream::write
+            (
+                UPstream::commsTypes::nonBlocking, r,
+                send[r].data(), std::streamsize(sendSizes[r])
+            );
         }
     }
-    return received;
+    UPstream::waitRequests(firstRequest);
 }
 
 
@@ -74,15 +85,43 @@ void combine(std::vector<double>& values, const CombineOp& op)
 } // namespace
 
 
+// One or two values (the flags every step exchanges) go in one MPI
+// all-reduce, a single round of messages; longer lists up the processor
+// tree and back.
 void pstreamCommunicator::sum(std::vector<double>& values)
 {
-    combine(values, plusEqOp<scalar>());
+    const timed clock(seconds_);
+    if (values.size() == 1)
+    {
+        reduce(values[0], sumOp<scalar>());
+    }
+    else if (values.size() == 2)
+    {
+        vector2D both(values[0], values[1]);
+        reduce(both, sumOp<vector2D>());
+        values = {both.x(), both.y()};
+    }
+    else
+    {
+        combine(values, plusEqOp<scalar>());
+    }
 }
 
 
 void pstreamCommunicator::max(std::vector<double>& values)
 {
-    combine(values, maxEqOp<scalar>());
+    const timed clock(seconds_);
+    if (values.size() == 1)
+    {
+        // the largest is minus the smallest of the negated values
+        scalar negated = -values[0];
+        reduce(negated, minOp<scalar>());
+        values[0] = -negated;
+    }
+    else
+    {
+        combine(values, maxEqOp<scalar>());
+    }
 }
 
 

@@ -5,7 +5,9 @@ Description
     The OpenFOAM side of a decomposed DEM run (src/dem/Decomposition.H):
 
     pstreamCommunicator: the DEM's collective operations over Pstream
-    (MPI), with non-blocking buffers for the exchanges between ranks.
+    (MPI): the exchanges between ranks as raw non-blocking messages from
+    and into the callers' buffers. It counts the wall time spent in them
+    (the messages and the waiting for slower processors), for the log.
 
     meshPartition: a rank owns the particles whose centre lies in a cell of
     its piece of the decomposed mesh, so a particle is integrated where
@@ -26,6 +28,7 @@ Description
 #include "Decomposition.H"
 #include "cellLocation.H"
 
+#include <chrono>
 #include <unordered_map>
 
 namespace Foam
@@ -40,15 +43,47 @@ public:
     int rank() const override { return Pstream::myProcNo(); }
     int size() const override { return Pstream::nProcs(); }
 
-    std::vector<dem::Bytes> allToAll
+    using dem::Communicator::allToAll;
+
+    // Raw non-blocking messages after an exchange of their sizes, straight
+    // from and into the callers' buffers.
+    void allToAll
     (
-        const std::vector<dem::Bytes>& send
+        const std::vector<dem::Bytes>& send,
+        std::vector<dem::Bytes>& received
     ) override;
 
     std::vector<dem::Bytes> allGather(const dem::Bytes& mine) override;
 
     void sum(std::vector<double>& values) override;
     void max(std::vector<double>& values) override;
+
+    //- Wall time spent in the collective operations so far [s]
+    double seconds() const { return seconds_; }
+
+private:
+
+    double seconds_ = 0;
+
+    //- Adds the wall time from its construction to its destruction
+    class timed
+    {
+        double& total_;
+        std::chrono::steady_clock::time_point start_;
+    public:
+        explicit timed(double& total)
+        :
+            total_(total),
+            start_(std::chrono::steady_clock::now())
+        {}
+        ~timed()
+        {
+            total_ += std::chrono::duration<double>
+            (
+                std::chrono::steady_clock::now() - start_
+            ).count();
+        }
+    };
 };
 
 

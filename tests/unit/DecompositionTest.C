@@ -69,20 +69,25 @@ public:
     int rank() const override { return rank_; }
     int size() const override { return hub_.nRanks; }
 
-    std::vector<Bytes> allToAll(const std::vector<Bytes>& send) override
+    using Communicator::allToAll;
+
+    void allToAll
+    (
+        const std::vector<Bytes>& send,
+        std::vector<Bytes>& received
+    ) override
     {
         for (int r = 0; r < size(); ++r)
         {
             hub_.mail[rank_][r] = r == rank_ ? Bytes() : send[r];
         }
         hub_.barrier();
-        std::vector<Bytes> received(size());
+        received.resize(size());
         for (int r = 0; r < size(); ++r)
         {
             received[r] = hub_.mail[r][rank_];
         }
         hub_.barrier();
-        return received;
     }
 
     std::vector<Bytes> allGather(const Bytes& mine) override
