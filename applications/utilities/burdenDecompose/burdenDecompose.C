@@ -11,7 +11,7 @@ Description
         manualCoeffs        { dataFile "cellDecomposition"; }
         burdenDecomposeCoeffs
         {
-            method          azimuthal;  // or metis, scotch, hierarchical, ...
+            method          azimuthal;  // or radial, metis, hierarchical, ...
             particleWeight  20;         // cost of a particle against a cell
             origin          (0 0 0);    // azimuthal: the sector's axis
             axis            (0 0 1);
@@ -25,10 +25,21 @@ Description
     demProperties' initialState (none: cells only, for a pour).
 
     azimuthal: cells sorted by the azimuth of their centre about the axis
-    and cut into wedges of equal weight, so every processor holds a share
-    of the bed and of the landing ring of a charge (which run round the
-    axis), and the cuts are planes through the axis. Any of OpenFOAM's
-    decomposition methods takes the same weights instead.
+    and cut into wedges of equal weight. For a charge: the cuts are planes
+    through the axis, so the stream and the heap it builds, where nearly
+    all awake particles are, are shared between the processors (the
+    tutorial's feed pipe sits in the middle of the sector, on the cut of
+    two processors).
+
+    radial: cells sorted by their distance from the axis and cut into
+    rings of equal weight. For a packed bed in which every particle is
+    awake (the gas stage): the cuts are short arcs that do not meet the
+    cyclic faces, so each processor holds fewer halo copies and fewer
+    processor faces than with wedges, whose cuts run the sector's whole
+    radius and meet their neighbours again across the cyclic faces.
+
+    Any of OpenFOAM's decomposition methods takes the same weights
+    instead.
 
 Usage
     burdenDecompose [-time t]
@@ -76,19 +87,47 @@ fileName startState(const Time& runTime)
 }
 
 
-// Azimuthal wedges of equal weight.
-labelList azimuthal
+// Cells sorted by key and cut into nDomains runs of equal weight: each cell
+// goes to the run whose share of the weight holds its middle.
+labelList equalShares
+(
+    const std::vector<scalar>& key,
+    const scalarField& weight,
+    const label nDomains
+)
+{
+    std::vector<label> order(key.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](label a, label b) { return key[a] < key[b]; }
+    );
+    const scalar total = sum(weight);
+    labelList domain(label(key.size()));
+    scalar below = 0;
+    for (const label celli : order)
+    {
+        const scalar middle = below + 0.5*weight[celli];
+        domain[celli] = min(label(nDomains*middle/total), nDomains - 1);
+        below += weight[celli];
+    }
+    return domain;
+}
+
+
+// Each cell centre's azimuth about the axis (coeffs origin and axis,
+// measured from the x direction) or its distance from the axis.
+std::vector<scalar> cylindricalKey
 (
     const polyMesh& mesh,
-    const scalarField& weight,
-    const label nDomains,
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const bool azimuth
 )
 {
     const point origin = coeffs.getOrDefault<point>("origin", Zero);
     vector axis = coeffs.getOrDefault<vector>("axis", vector(0, 0, 1));
     axis /= mag(axis);
-    // Directions across the axis; the azimuth is measured from e1.
     vector e1 = vector(1, 0, 0) - axis.x()*axis;
     if (mag(e1) < 0.1)
     {
@@ -98,30 +137,15 @@ labelList azimuthal
     const vector e2 = axis ^ e1;
 
     const pointField& centres = mesh.cellCentres();
-    std::vector<scalar> azimuth(mesh.nCells());
+    std::vector<scalar> key(mesh.nCells());
     forAll(centres, celli)
     {
         const vector r = centres[celli] - origin;
-        azimuth[celli] = std::atan2(r & e2, r & e1);
+        key[celli] = azimuth
+          ? std::atan2(r & e2, r & e1)
+          : std::hypot(r & e1, r & e2);
     }
-    std::vector<label> order(mesh.nCells());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](label a, label b) { return azimuth[a] < azimuth[b]; }
-    );
-    const scalar total = sum(weight);
-    labelList domain(mesh.nCells());
-    scalar below = 0;
-    for (const label celli : order)
-    {
-        // the wedge whose share of the weight holds this cell's middle
-        const scalar middle = below + 0.5*weight[celli];
-        domain[celli] = min(label(nDomains*middle/total), nDomains - 1);
-        below += weight[celli];
-    }
-    return domain;
+    return key;
 }
 
 
@@ -195,9 +219,14 @@ int main(int argc, char *argv[])
     }
 
     labelList domain;
-    if (method == "azimuthal")
+    if (method == "azimuthal" || method == "radial")
     {
-        domain = azimuthal(mesh, weight, nDomains, coeffs);
+        domain = equalShares
+        (
+            cylindricalKey(mesh, coeffs, method == "azimuthal"),
+            weight,
+            nDomains
+        );
     }
     else
     {
