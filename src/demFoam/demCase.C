@@ -776,7 +776,9 @@ void demCase::report(Ostream& os) const
         << ledger.presentCount << " (" << nAsleep
         << " asleep), " << stepsPerSecond
         << " steps/s, listed pairs "
-        << returnReduce(label(system.nPairs()), sumOp<label>());
+        << returnReduce(label(system.nPairs()), sumOp<label>())
+        << ", periodic ghosts "
+        << returnReduce(label(system.particles().nGhost()), sumOp<label>());
     if (rebuilds > 0)
     {
         line<< " (" << double(steps)/rebuilds << " per list build)";
@@ -809,6 +811,10 @@ void demCase::report(Ostream& os) const
             << returnReduce(label(system.nPairs()), maxOp<label>())
             << ", halo copies "
             << returnReduce(label(decomposition_->nHalo()), sumOp<label>())
+            << ", periodic ghosts "
+            << returnReduce(label(system.particles().nGhost()), minOp<label>())
+            << "-"
+            << returnReduce(label(system.particles().nGhost()), maxOp<label>())
             << ", in communication "
             << 100*returnReduce(communicationShare, minOp<scalar>()) << "-"
             << 100*returnReduce(communicationShare, maxOp<scalar>()) << "%"
