@@ -132,13 +132,32 @@ void Simulation::step()
 void Simulation::drainAndCheck()
 {
     const ParticleStore& p = system_.particles();
-    std::vector<std::size_t> removed;
-    for (std::size_t i = 0; i < p.nLocal; ++i)
+    // Only the particles the step moved can have entered a sink or left
+    // the domain, unless a sink has opened since the last check: resting
+    // particles may lie in it. (Halo copies: their owners check them.)
+    bool sinkOpened = false;
+    for (const Sink& sink : sinks_)
     {
-        if (p.isHalo(i))
+        sinkOpened = sinkOpened
+         || (sink.startTime > lastCheckTime_ && system_.time() >= sink.startTime);
+    }
+    lastCheckTime_ = system_.time();
+    std::vector<int> owned;
+    if (sinkOpened)
+    {
+        for (std::size_t i = 0; i < p.nLocal; ++i)
         {
-            continue;       // its owner drains and checks it
+            if (!p.isHalo(i))
+            {
+                owned.push_back(int(i));
+            }
         }
+    }
+    const std::vector<int>& candidates =
+        sinkOpened ? owned : system_.movingParticles();
+    std::vector<std::size_t> removed;
+    for (const int i : candidates)
+    {
         const Vec3& x = p.position[i];
         bool drained = false;
         for (Sink& sink : sinks_)

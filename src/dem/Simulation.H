@@ -10,6 +10,7 @@
 #include "Insertion.H"
 #include "System.H"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,8 @@ private:
     Label nextId_ = 0;
     long initialCount_ = 0;
     double initialMass_ = 0;
+    // Time of the last drainAndCheck (none yet: every particle is checked)
+    double lastCheckTime_ = -std::numeric_limits<double>::infinity();
 
     void drainAndCheck();
     void read(const std::vector<std::string>& fileNames, bool particlesOnly);

@@ -176,8 +176,10 @@ bool System::needsRebuild() const
     {
         return true;
     }
-    const std::size_t n = particles_.nLocal;
-    for (std::size_t i = 0; i < n; ++i)
+    // Only a moving particle can have gone further since the last check.
+    // A halo copy's owner tests it on its own rank, a step earlier (the
+    // copies here get the drift of a step only after this test).
+    for (const int i : moving_)
     {
         if ((particles_.position[i] - positionAtBuild_[i]).squaredNorm()
           > allowedMove2_[i])
@@ -186,6 +188,46 @@ bool System::needsRebuild() const
         }
     }
     return false;
+}
+
+void System::listMoving()
+{
+    const ParticleStore& p = particles_;
+    moving_.clear();
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (!p.isHalo(i) && !(sleep_.enabled && p.asleep[i]))
+        {
+            moving_.push_back(int(i));
+        }
+    }
+    wokenLastStep_.clear();
+    someFellAsleep_ = false;
+}
+
+void System::updateMoving()
+{
+    if (!wokenLastStep_.empty())
+    {
+        const std::size_t n = moving_.size();
+        moving_.insert(moving_.end(), wokenLastStep_.begin(), wokenLastStep_.end());
+        std::inplace_merge(moving_.begin(), moving_.begin() + n, moving_.end());
+    }
+    // (after the merge: one woken may have fallen asleep at once)
+    if (someFellAsleep_)
+    {
+        moving_.erase
+        (
+            std::remove_if
+            (
+                moving_.begin(), moving_.end(),
+                [&](int i) { return particles_.asleep[i] != 0; }
+            ),
+            moving_.end()
+        );
+    }
+    wokenLastStep_.clear();
+    someFellAsleep_ = false;
 }
 
 SpringKey System::springKey(int i, int j, bool& iIsA) const
@@ -382,6 +424,7 @@ void System::rebuild()
     (
         p.position.begin(), p.position.begin() + p.nLocal
     );
+    listMoving();
     listValid_ = true;
     ++nRebuilds_;
 }
@@ -705,14 +748,8 @@ void System::buildNearWalls()
 void System::kick(double halfStep)
 {
     ParticleStore& p = particles_;
-    const std::size_t n = p.nLocal;
-    const bool sleeping = sleep_.enabled;
-    for (std::size_t i = 0; i < n; ++i)
+    for (const int i : moving_)
     {
-        if ((sleeping && p.asleep[i]) || p.isHalo(i))
-        {
-            continue;
-        }
         p.velocity[i] += halfStep/p.mass[i]*p.force[i];
         Vec3& w = p.angularVelocity[i];
         const double perInertia = halfStep/p.inertia[i];
@@ -773,16 +810,14 @@ void System::step()
     {
         computeForces();
     }
+    updateMoving();
 
     const double dt = timeStep_;
     kick(0.5*dt);
     ParticleStore& p = particles_;
-    for (std::size_t i = 0; i < p.nLocal; ++i)
+    for (const int i : moving_)
     {
-        if (!(sleep_.enabled && p.asleep[i]) && !p.isHalo(i))
-        {
-            p.position[i] += dt*p.velocity[i];
-        }
+        p.position[i] += dt*p.velocity[i];
     }
     std::vector<int> wokenHalo;
     bool rebuildNeeded = needsRebuild();
@@ -1103,12 +1138,8 @@ void System::wakeAndSleep()
         listWoken(woken);
     }
     const double limit2 = sleep_.speed*sleep_.speed;
-    for (std::size_t i = 0; i < p.nLocal; ++i)
+    auto mayFallAsleep = [&](const int i)
     {
-        if (p.asleep[i] || p.isHalo(i))
-        {
-            continue;
-        }
         const double r = p.radius[i];
         if
         (
@@ -1122,13 +1153,25 @@ void System::wakeAndSleep()
                 p.asleep[i] = 1;
                 p.velocity[i].setZero();
                 p.angularVelocity[i].setZero();
+                someFellAsleep_ = true;
             }
         }
         else
         {
             p.quietSteps[i] = 0;
         }
+    };
+    for (const int i : moving_)
+    {
+        mayFallAsleep(i);
     }
+    for (const int i : woken)
+    {
+        mayFallAsleep(i);
+    }
+    // They move from the next step on.
+    std::sort(woken.begin(), woken.end());
+    wokenLastStep_.insert(wokenLastStep_.end(), woken.begin(), woken.end());
 }
 
 void System::listWoken(const std::vector<int>& woken)

@@ -148,9 +148,18 @@ public:
     void setDecomposition(Decomposition* d) { decomposition_ = d; }
     Decomposition* decomposition() const { return decomposition_; }
 
-    void setSleep(const SleepSettings& settings) { sleep_ = settings; }
+    void setSleep(const SleepSettings& settings)
+    {
+        sleep_ = settings;
+        listMoving();
+    }
     const SleepSettings& sleep() const { return sleep_; }
     std::size_t nAsleep() const;
+
+    // The particles the last step integrated, ascending local indices: the
+    // owned ones (not halo copies) awake at its start, the only ones that
+    // can have moved in it.
+    const std::vector<int>& movingParticles() const { return moving_; }
 
     // Steps H of the fast particles' reach (see the neighbour list above;
     // 0: every particle reaches skin/2, the plain Verlet list).
@@ -344,6 +353,16 @@ private:
     std::vector<WallTouch> touchBuffer_;
 
     SleepSettings sleep_;
+    // movingParticles(): kept from step to step, the loops of a step run
+    // over it rather than over a resting bed. Those that fell asleep at the
+    // end of a step leave it, and those woken then join, at the start of
+    // the next; listed anew from the flags after a rebuild (which
+    // renumbers the particles).
+    std::vector<int> moving_;
+    std::vector<int> wokenLastStep_;    // local indices, ascending
+    bool someFellAsleep_ = false;
+    void listMoving();
+    void updateMoving();
     std::vector<char> touching_;        // local: had a contact this step
     std::vector<int> wakeRequests_;     // local indices
 
