@@ -181,7 +181,7 @@ namespace
 
 // The heap of the Heap test (rough floor, 5 and 8 mm spheres poured from a
 // narrow region over 1.2 s), with or without sleeping.
-Simulation heapPour(bool sleeping)
+Simulation heapPour(bool sleeping, std::vector<Sink> sinks = {})
 {
     Material p = test::dri(), w = test::steel();
     w.slidingFriction = 0.9;
@@ -207,8 +207,8 @@ Simulation heapPour(bool sleeping)
     );
     return Simulation
     (
-        std::move(system), std::move(inserters), {}, Vec3::Constant(-1),
-        Vec3::Constant(1)
+        std::move(system), std::move(inserters), std::move(sinks),
+        Vec3::Constant(-1), Vec3::Constant(1)
     );
 }
 
@@ -452,6 +452,39 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
     EXPECT_GE(mostReaching, 10u) << "fast spheres reached ahead";
     EXPECT_EQ(missing, 0u);
     EXPECT_EQ(duplicated, 0u);
+}
+
+TEST(Sleeping, sinkOpeningUnderARestingHeapDrainsIt)
+{
+    // The loops of a step skip resting particles, the drain included; a
+    // sink that opens under a heap asleep must still take every particle
+    // whose centre it holds, at once, and the ledger stay exact.
+    Sink half{"half", Vec3(0, -1, -1), Vec3(1, 1, 1)};
+    half.startTime = 3.0;
+    Simulation sim = heapPour(true, {half});
+    const ParticleStore& p = sim.system().particles();
+    auto inSink = [&](bool asleepOnly)
+    {
+        long n = 0;
+        for (std::size_t i = 0; i < p.nLocal; ++i)
+        {
+            n += p.position[i].x() >= 0 && (!asleepOnly || p.asleep[i]);
+        }
+        return n;
+    };
+    while (sim.system().time() + sim.system().timeStep() < 3.0)
+    {
+        sim.step();
+    }
+    // (the sleeping ones do not move in the step)
+    const long asleepInSink = inSink(true);
+    ASSERT_GT(sim.system().nAsleep(), 0.9*p.nLocal);
+    ASSERT_GT(asleepInSink, 0.3*p.nLocal);
+    sim.step();         // the sink opens
+    EXPECT_EQ(inSink(false), 0) << "particles left in the open sink";
+    const MassLedger l = sim.ledger();
+    EXPECT_GE(l.removedCount, asleepInSink);
+    EXPECT_EQ(l.initialCount + l.insertedCount, l.presentCount + l.removedCount);
 }
 
 TEST(Sleeping, stateWrittenAsleepRunsAwakeWithSleepingOff)
