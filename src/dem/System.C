@@ -1514,8 +1514,20 @@ std::vector<System::PairSpring> System::springsOf
             }
         }
     }
+    // The dormant store holds a whole resting bed's springs: it is read only
+    // when a flagged particle has one (most that migrate or join a halo are
+    // moving).
+    bool anyDormant = false;
+    for (std::size_t i = 0; i < p.nLocal && !anyDormant; ++i)
+    {
+        anyDormant = flagged[i] && p.dormantContacts[i] > 0;
+    }
     for (const SpringTable* store : {&restartSprings_, &dormantSprings_})
     {
+        if (store == &dormantSprings_ && !anyDormant)
+        {
+            continue;
+        }
         store->forEach
         (
             [&](const SpringKey& k, const Vec3& spring)
