@@ -51,8 +51,6 @@ public:
         at_ += sizeof(T);
     }
 
-    const char* at() const { return at_; }
-
 private:
     char* at_;
 };

@@ -806,11 +806,12 @@ void System::step()
     {
         rebuild();
     }
+    // (before the forces: the wall contacts are of the moving particles)
+    updateMoving();
     if (recompute)
     {
         computeForces();
     }
-    updateMoving();
 
     const double dt = timeStep_;
     kick(0.5*dt);
@@ -983,10 +984,10 @@ void System::wallContactForces()
     };
     std::vector<WallTouchOf> touches;
 
-    for (std::size_t i = 0; i < p.nLocal; ++i)
+    for (const int i : moving_)
     {
         const int begin = nearWallStart_[i], end = nearWallStart_[i + 1];
-        if (begin == end || (sleep_.enabled && p.asleep[i]) || p.isHalo(i))
+        if (begin == end)
         {
             continue;
         }
@@ -1171,7 +1172,7 @@ void System::wakeAndSleep()
     }
     // They move from the next step on.
     std::sort(woken.begin(), woken.end());
-    wokenLastStep_.insert(wokenLastStep_.end(), woken.begin(), woken.end());
+    wokenLastStep_ = std::move(woken);
 }
 
 void System::listWoken(const std::vector<int>& woken)

@@ -353,8 +353,9 @@ private:
     std::vector<WallTouch> touchBuffer_;
 
     SleepSettings sleep_;
-    // movingParticles(): kept from step to step, the loops of a step run
-    // over it rather than over a resting bed. Those that fell asleep at the
+    // movingParticles(): kept from step to step, the loops of a step (the
+    // kicks, the drift, the rebuild and sleep tests, the wall contacts, the
+    // drain) run over it rather than over a resting bed. Those that fell asleep at the
     // end of a step leave it, and those woken then join, at the start of
     // the next; listed anew from the flags after a rebuild (which
     // renumbers the particles).
