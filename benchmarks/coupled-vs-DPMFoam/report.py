@@ -3,6 +3,9 @@
 the bed pressure drop of both cases and a PNG of it against time.
 
 Usage: report.py DPMFOAM_CASE BURDENFOAM_CASE SIMULATED_S DPMFOAM_WALL_S BURDENFOAM_WALL_S
+                 [SECOND_BURDENFOAM_CASE SECOND_WALL_S]
+The first burdenFoam case is the one compared (it samples the gas as DPMFoam
+does); a second one (other coupling settings) is reported beside it.
 """
 import glob
 import os
@@ -10,7 +13,9 @@ import sys
 
 import numpy as np
 
-dpm, ours, simTime, dpmWall, oursWall = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:])
+dpm, ours, simTime, dpmWall, oursWall = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:6])
+second, secondWall = (sys.argv[6], float(sys.argv[7])) if len(sys.argv) > 7 else (None, None)
+cases = [dpm, ours] + ([second] if second else [])
 rho, g, H = 1.2, 9.81, 0.45
 
 def dp(case):
@@ -26,7 +31,7 @@ def meanOver(series, lo, hi):
     t, p = series
     return p[(t > lo) & (t <= hi)].mean()
 
-series = {case: dp(case) for case in (dpm, ours)}
+series = {case: dp(case) for case in cases}
 weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)   # buoyant, per area
 # The second half of the run: the first holds the start of the flow and the
 # initial cloud settling.
@@ -41,13 +46,21 @@ print(f"burdenFoam: wall {oursWall:8.1f} s, {oursWall/simTime:10.0f} s per simul
 print(f"speed ratio DPMFoam/burdenFoam {dpmWall/oursWall:.2f} (target 20); "
       f"dp difference {100*(dpOurs - dpDpm)/dpDpm:+.1f}% (target 5%)")
 print(f"burdenFoam split: {timing}")
+if second:
+    dpSecond = meanOver(series[second], 0.5*simTime, simTime)
+    print(f"burdenFoam, gas velocity of the particle's cell and one smoothing pass: wall {secondWall:.1f} s, "
+          f"bed dp {dpSecond:.2f} Pa ({100*(dpSecond - dpDpm)/dpDpm:+.1f}%; last step {series[second][1][-1]:.2f})")
 # Before the cloud reaches the plate the flow is steady: a window free of
 # the bubbling's step-to-step scatter.
 quiet = (0.002, min(0.01, simTime))
 if simTime > quiet[0]:
     quietDpm, quietOurs = (meanOver(series[case], *quiet) for case in (dpm, ours))
-    print(f"bed dp over {quiet[0]}-{quiet[1]} s: DPMFoam {quietDpm:.1f} Pa, "
-          f"burdenFoam {quietOurs:.1f} Pa ({100*(quietOurs - quietDpm)/quietDpm:+.1f}%)")
+    line = (f"bed dp over {quiet[0]}-{quiet[1]} s: DPMFoam {quietDpm:.1f} Pa, "
+            f"burdenFoam {quietOurs:.1f} Pa ({100*(quietOurs - quietDpm)/quietDpm:+.1f}%)")
+    if second:
+        quietSecond = meanOver(series[second], *quiet)
+        line += f", the second {quietSecond:.1f} Pa ({100*(quietSecond - quietDpm)/quietDpm:+.1f}%)"
+    print(line)
 print(f"(buoyant bed weight over the cross-section: {weight:.1f} Pa)")
 
 import matplotlib
@@ -55,11 +68,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 figure, axes = plt.subplots(figsize=(8, 4.5))
 window = 50   # steps: 1 ms
-for case, label, colour in ((dpm, "DPMFoam", "tab:blue"), (ours, "burdenFoam", "tab:orange")):
+curves = [(dpm, "DPMFoam", "tab:blue"), (ours, "burdenFoam", "tab:orange")]
+if second:
+    curves.append((second, "burdenFoam, cell gas velocity, 1 smoothing pass", "tab:green"))
+for case, label, colour in curves:
     t, p = series[case]
     axes.plot(t, p, color=colour, lw=0.3, alpha=0.3)
-    mean = np.convolve(p, np.ones(window)/window, "valid")
-    axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)")
+    if len(p) >= window:
+        mean = np.convolve(p, np.ones(window)/window, "valid")
+        axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)")
 axes.axhline(weight, color="k", ls="--", lw=0.8, label="buoyant bed weight / area")
 axes.set_xlabel("simulated time [s]")
 axes.set_ylabel("bed pressure drop [Pa]")

@@ -5,6 +5,7 @@
 #include "syncTools.H"
 #include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
+#include "volPointInterpolation.H"
 
 namespace Foam
 {
@@ -90,6 +91,7 @@ particleFluidCoupling::particleFluidCoupling
     smoothingPasses_(0),
     minVoidage_(0.3),
     model_(momentumModel::B),
+    gasVelocity_(gasVelocityScheme::cell),
     drag_(dragModel::New(couplingDict, rho, rho*nu)),
     search_(mesh),
     cells_(search_),
@@ -155,6 +157,19 @@ void particleFluidCoupling::readSettings(const dictionary& dict)
             << " is not one of (A B)" << exit(FatalIOError);
     }
 
+    const word gasVelocity = dict.getOrDefault<word>("gasVelocity", "cell");
+    if (gasVelocity == "cellPoint")
+    {
+        gasVelocity_ = gasVelocityScheme::cellPoint;
+        cellPoint_.reset(new cellPointInterpolator(mesh_));
+    }
+    else if (gasVelocity != "cell")
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'gasVelocity' = " << gasVelocity
+            << " is not one of (cell cellPoint)" << exit(FatalIOError);
+    }
+
     const dictionary& v = dict.subDict("voidage");
     const word scheme = v.get<word>("scheme");
     if (scheme == "divided")
@@ -184,7 +199,8 @@ void particleFluidCoupling::readSettings(const dictionary& dict)
     }
     Info<< "Coupling: voidage scheme " << scheme << ", "
         << smoothingPasses_ << " smoothing passes, minimum " << minVoidage_
-        << ", momentum model " << model << endl;
+        << ", momentum model " << model << ", gas velocity at the particles "
+        << gasVelocity << endl;
 }
 
 
@@ -201,6 +217,8 @@ void particleFluidCoupling::locate(const dem::System& dem)
     pairCell_.clear();
     pairWeight_.clear();
     pairRotation_.clear();
+    centreCell_.assign(n, -1);
+    centrePoint_.resize(n);
     nMapped_ = 0;
     nOutside_ = 0;
     nLarger_ = 0;
@@ -225,6 +243,8 @@ void particleFluidCoupling::locate(const dem::System& dem)
             continue;
         }
         ++nMapped_;
+        centreCell_[i] = celli;
+        centrePoint_[i] = x;
         const scalar cellSize = cbrt(cellVolume[celli]);
         if (2*p.radius[i] > cellSize)
         {
@@ -453,8 +473,14 @@ void particleFluidCoupling::map
     explicitForce = Zero;
     particleVelocity = Zero;
     particleK_.assign(n, 0);
+    velocityOffset_.assign(n, dem::Vec3::Zero());
     minRelaxationTime_ = GREAT;
     const vectorField& Uc = U.primitiveField();
+    tmp<pointVectorField> pointU;
+    if (gasVelocity_ == gasVelocityScheme::cellPoint)
+    {
+        pointU = volPointInterpolation::New(mesh_).interpolate(U);
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         const label begin = pairStart_[i], end = pairStart_[i + 1];
@@ -471,6 +497,23 @@ void particleFluidCoupling::map
                *(pairRotation_[k].transpose()*toVec3(Uc[c]));
             epsAt += pairWeight_[k]*eps[c];
         }
+        if (pointU.valid())
+        {
+            // The centre's wrapped point and cell are in the frame of the
+            // centre's pair (the first for the centre scheme; for the
+            // divided scheme the centre is satellite 0 of that cell).
+            const dem::Vec3 interpolated =
+                pairRotation_[begin].transpose()*toVec3
+                (
+                    cellPoint_->interpolate
+                    (
+                        Uc, pointU().primitiveField(), centreCell_[i],
+                        toVector(centrePoint_[i])
+                    )
+                );
+            velocityOffset_[i] = interpolated - gasVelocity;
+            gasVelocity = interpolated;
+        }
         const scalar slip = (gasVelocity - p.velocity[i]).norm();
         const scalar K = drag_->coefficient(epsAt, slip, 2*p.radius[i]);
         particleK_[i] = K;
@@ -482,8 +525,10 @@ void particleFluidCoupling::map
         {
             const label c = pairCell_[k];
             const vector v = toVector(pairRotation_[k]*p.velocity[i]);
+            const vector offset =
+                toVector(pairRotation_[k]*velocityOffset_[i]);
             coefficient[c] += pairWeight_[k]*K;
-            explicitForce[c] += pairWeight_[k]*K*v;
+            explicitForce[c] += pairWeight_[k]*K*(v - offset);
             particleVelocity[c] += pairWeight_[k]*particleVolume[i]*v;
         }
     }
@@ -532,7 +577,7 @@ void particleFluidCoupling::setParticleForces
     const vectorField& Uc = U.primitiveField();
     const vectorField& gradPc = gradP.primitiveField();
 
-    // Particles' side: the share of each cell, w_ic (K_i (U_c - v_i) -
+    // Particles' side: the share of each cell, w_ic (K_i (U_c + o_i - v_i) -
     // V_i rho grad(p)_c) in the cell's frame (v_i turned into it), is what
     // that cell's gas gives; the particle gets the shares turned back into
     // its own frame. (Across a rotational cyclic face the frames differ,
@@ -549,7 +594,11 @@ void particleFluidCoupling::setParticleForces
             const Eigen::Matrix3d& toCell = pairRotation_[k];
             const dem::Vec3 share = pairWeight_[k]
                *(
-                    particleK_[i]*(toVec3(Uc[c]) - toCell*p.velocity[i])
+                    particleK_[i]
+                   *(
+                        toVec3(Uc[c])
+                      + toCell*(velocityOffset_[i] - p.velocity[i])
+                    )
                   - volume*rho_*toVec3(gradPc[c])
                 );
             momentumToParticles_ += toVector(share);

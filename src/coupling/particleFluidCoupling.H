@@ -60,6 +60,14 @@ Description
         S_c = (sum_i w_ic K_i v_i)/V_c - (sum_i w_ic K_i)/V_c U_c
             = dragForceExplicit - dragCoefficient U        [N/m^3]
 
+    couplingProperties gasVelocity cellPoint (default cell): the gas
+    velocity a particle sees is OpenFOAM's cellPoint interpolation of U at
+    its centre (cellPointInterpolator.H, as DPMFoam's tutorials use), taken
+    as u_f,i = sum_c w_ic U_c + o_i with the offset o_i = (interpolated -
+    cell-weighted U) of the mapping, held over the CFD step. The gas's
+    reaction carries the same offset (v_i - o_i in place of v_i above), so
+    the exchange still balances to round-off.
+
     and the reaction to the pressure-gradient force, (sum_i w_ic V_i/V_c)
     grad(p)_c = (1 - eps_m) grad(p): the fluid's pressure term is
     -eps_m grad(p) with eps_m the unsmoothed mapped voidage (model B;
@@ -91,6 +99,7 @@ SourceFiles
 #include "meshSearch.H"
 #include "cellLocation.H"
 #include "dragModel.H"
+#include "cellPointInterpolator.H"
 
 #include "System.H"
 
@@ -105,6 +114,7 @@ public:
 
     enum class voidageScheme { centre, divided };
     enum class momentumModel { A, B };
+    enum class gasVelocityScheme { cell, cellPoint };
 
 private:
 
@@ -117,6 +127,7 @@ private:
     label smoothingPasses_;
     scalar minVoidage_;
     momentumModel model_;
+    gasVelocityScheme gasVelocity_;
     autoPtr<dragModel> drag_;
 
     meshSearch search_;
@@ -133,6 +144,14 @@ private:
     std::vector<scalar> pairWeight_;
     std::vector<Eigen::Matrix3d> pairRotation_;
     std::vector<scalar> particleK_;
+
+    // gasVelocity cellPoint: per local particle, its centre's cell and
+    // wrapped position (the cell's frame), and the interpolated minus the
+    // cell-weighted gas velocity at the mapping, in the particle's frame
+    std::vector<label> centreCell_;
+    std::vector<dem::Vec3> centrePoint_;
+    std::vector<dem::Vec3> velocityOffset_;
+    autoPtr<cellPointInterpolator> cellPoint_;
 
     // Fields
     volScalarField voidage_;            // eps: continuity and drag

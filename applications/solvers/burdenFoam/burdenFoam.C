@@ -75,8 +75,8 @@ Description
 
     couplingProperties: gas, holdParticles (true: the DEM is not advanced,
     the particles stay where they start: fixed beds), dragModel,
-    momentumModel, voidage { scheme centre|divided; smoothingPasses;
-    minimum; } (particleFluidCoupling.H). transportProperties:
+    momentumModel, gasVelocity cell|cellPoint, voidage { scheme
+    centre|divided; smoothingPasses; minimum; } (particleFluidCoupling.H). transportProperties:
     transportModel Newtonian, rho, nu. turbulenceProperties: simulationType
     laminar | RAS | LES.
 
@@ -102,7 +102,8 @@ Description
         off in coupled runs so that these checks, not a signal, end the
         run.
 
-    Serial only for now (the DEM is not decomposed).
+    Runs decomposed (-parallel) too: the DEM's particles are owned by the
+    processor of their cell (src/dem/Decomposition.H).
 
 \*---------------------------------------------------------------------------*/
 
