@@ -48,18 +48,21 @@ print(f"speed ratio DPMFoam/burdenFoam {dpmWall/oursWall:.2f} (target 20); "
 print(f"burdenFoam split: {timing}")
 if second:
     dpSecond = meanOver(series[second], 0.5*simTime, simTime)
-    print(f"burdenFoam, gas velocity of the particle's cell and one smoothing pass: wall {secondWall:.1f} s, "
+    print(f"burdenFoam, gas velocity of the particle's cell and one smoothing pass: wall {secondWall:.1f} s "
+          f"({dpmWall/secondWall:.1f}x faster than DPMFoam), "
           f"bed dp {dpSecond:.2f} Pa ({100*(dpSecond - dpDpm)/dpDpm:+.1f}%; last step {series[second][1][-1]:.2f})")
-# Before the cloud reaches the plate the flow is steady: a window free of
-# the bubbling's step-to-step scatter.
-quiet = (0.002, min(0.01, simTime))
-if simTime > quiet[0]:
-    quietDpm, quietOurs = (meanOver(series[case], *quiet) for case in (dpm, ours))
-    line = (f"bed dp over {quiet[0]}-{quiet[1]} s: DPMFoam {quietDpm:.1f} Pa, "
-            f"burdenFoam {quietOurs:.1f} Pa ({100*(quietOurs - quietDpm)/quietDpm:+.1f}%)")
-    if second:
-        quietSecond = meanOver(series[second], *quiet)
-        line += f", the second {quietSecond:.1f} Pa ({100*(quietSecond - quietDpm)/quietDpm:+.1f}%)"
+# Before the cloud reaches the plate (2-10 ms) the flow is steady, free of
+# the bubbling's step-to-step scatter; then the cloud lands (10-50 ms).
+for lo, hi in ((0.002, 0.01), (0.01, 0.05)):
+    if simTime <= lo:
+        continue
+    hi = min(hi, simTime)
+    reference = meanOver(series[dpm], lo, hi)
+    line = f"bed dp over {lo}-{hi} s: DPMFoam {reference:.1f} Pa"
+    for case, label in ((ours, "burdenFoam"), (second, "the second")):
+        if case:
+            value = meanOver(series[case], lo, hi)
+            line += f", {label} {value:.1f} Pa ({100*(value - reference)/reference:+.1f}%)"
     print(line)
 print(f"(buoyant bed weight over the cross-section: {weight:.1f} Pa)")
 
@@ -86,4 +89,4 @@ axes.set_title("Goldschmidt column, 24,750 spheres of 2.5 mm, 1.875 m/s")
 figure.tight_layout()
 png = os.path.join(os.path.dirname(os.path.abspath(dpm)), "pressureDrop.png")
 figure.savefig(png, dpi=120)
-print(f"pressure drop against time of both: {png}")
+print(f"pressure drop against time of all: {png}")
