@@ -61,14 +61,13 @@ cellPointInterpolator::cellPointInterpolator(const polyMesh& mesh)
                     e0.z(), e1.z(), e2.z()
                 );
                 const scalar determinant = det(edges);
+                const bool invertible = mag(determinant) >= SMALL;
                 triangle_[tet] = tri;
                 origin_[tet] = origin;
                 usable_[tet] =
-                    mag(determinant) >= SMALL
-                 && mag(determinant/volumes[celli]) > SMALL;
+                    invertible && mag(determinant/volumes[celli]) > SMALL;
                 toBarycentric_[tet] =
-                    mag(determinant) >= SMALL
-                  ? inv(edges, determinant) : tensor::zero;
+                    invertible ? inv(edges, determinant) : tensor::zero;
             }
         }
     }

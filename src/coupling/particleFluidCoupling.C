@@ -217,8 +217,10 @@ void particleFluidCoupling::locate(const dem::System& dem)
     pairCell_.clear();
     pairWeight_.clear();
     pairRotation_.clear();
-    centreCell_.assign(n, -1);
-    centrePoint_.resize(n);
+    if (cellPoint_)
+    {
+        centrePoint_.resize(n);
+    }
     nMapped_ = 0;
     nOutside_ = 0;
     nLarger_ = 0;
@@ -243,8 +245,10 @@ void particleFluidCoupling::locate(const dem::System& dem)
             continue;
         }
         ++nMapped_;
-        centreCell_[i] = celli;
-        centrePoint_[i] = x;
+        if (cellPoint_)
+        {
+            centrePoint_[i] = x;
+        }
         const scalar cellSize = cbrt(cellVolume[celli]);
         if (2*p.radius[i] > cellSize)
         {
@@ -499,15 +503,15 @@ void particleFluidCoupling::map
         }
         if (pointU.valid())
         {
-            // The centre's wrapped point and cell are in the frame of the
-            // centre's pair (the first for the centre scheme; for the
-            // divided scheme the centre is satellite 0 of that cell).
+            // The centre's cell is the first pair's (the centre scheme's
+            // only one; for the divided scheme the centre is satellite 0),
+            // its wrapped point in that pair's frame.
             const dem::Vec3 interpolated =
                 pairRotation_[begin].transpose()*toVec3
                 (
                     cellPoint_->interpolate
                     (
-                        Uc, pointU().primitiveField(), centreCell_[i],
+                        Uc, pointU().primitiveField(), pairCell_[begin],
                         toVector(centrePoint_[i])
                     )
                 );

@@ -145,12 +145,11 @@ private:
     std::vector<Eigen::Matrix3d> pairRotation_;
     std::vector<scalar> particleK_;
 
-    // gasVelocity cellPoint: per local particle, its centre's cell and
-    // wrapped position (the cell's frame), and the interpolated minus the
-    // cell-weighted gas velocity at the mapping, in the particle's frame
-    std::vector<label> centreCell_;
-    std::vector<dem::Vec3> centrePoint_;
+    // Per local particle the interpolated minus the cell-weighted gas
+    // velocity at the mapping (particle's frame; zero for gasVelocity cell)
+    // and, for cellPoint only, its centre's wrapped position
     std::vector<dem::Vec3> velocityOffset_;
+    std::vector<dem::Vec3> centrePoint_;
     autoPtr<cellPointInterpolator> cellPoint_;
 
     // Fields

@@ -76,9 +76,9 @@ Description
     couplingProperties: gas, holdParticles (true: the DEM is not advanced,
     the particles stay where they start: fixed beds), dragModel,
     momentumModel, gasVelocity cell|cellPoint, voidage { scheme
-    centre|divided; smoothingPasses; minimum; } (particleFluidCoupling.H). transportProperties:
-    transportModel Newtonian, rho, nu. turbulenceProperties: simulationType
-    laminar | RAS | LES.
+    centre|divided; smoothingPasses; minimum; } (particleFluidCoupling.H).
+    transportProperties: transportModel Newtonian, rho, nu.
+    turbulenceProperties: simulationType laminar | RAS | LES.
 
     Written fields: U, p, phi, voidage, dragCoefficient (sum w K/V_c,
     kg/(m^3 s)), particleVelocity (volume-weighted mean per cell), and
