@@ -8,6 +8,7 @@ namespace Foam
 tmp<volVectorField> seriesPressureGradient
 (
     const volScalarField& p,
+    const surfaceScalarField& phi,
     const volScalarField& conductance,
     const volVectorField& bodyForce
 )
@@ -59,9 +60,26 @@ tmp<volVectorField> seriesPressureGradient
                 dP*(pP + (bP & (xf - xP))) + dN*(pN + (bN & (xf - xN)))
             )/(dP + dN);
         }
-        else
+        else if (pb.fixesValue())
         {
             pf = pb;
+        }
+        else
+        {
+            // The boundary's half cell passes the patch's flux:
+            // p_f = p_P + b_P.(x_f - x_P) - phi_b delta_P/(|S| D_P)
+            const labelUList& cells = patch.faceCells();
+            const vectorField xf(patch.Cf());
+            const scalarField& phib = phi.boundaryField()[patchi];
+            const scalarField& magSf = patch.magSf();
+            const scalarField& deltaCoeffs = patch.deltaCoeffs();
+            forAll(pf, facei)
+            {
+                const label P = cells[facei];
+                pf[facei] =
+                    p[P] + (bodyForce[P] & (xf[facei] - centres[P]))
+                  - phib[facei]/(magSf[facei]*deltaCoeffs[facei]*conductance[P]);
+            }
         }
     }
 

@@ -55,22 +55,21 @@ Description
         2. particles mapped: eps, drag coefficient, particle velocity
         3. PIMPLE: momentum with the implicit drag, PISO pressure
            corrections: div(phi) = -d(eps)/dt with the superficial flux
-               phi = D_f ((H/eps_p)_f . S + (eps g/eps_p)_f . S
-                          - snGrad(p)|S|),   D = eps eps_p/A,
+               phi = D_f (b_f . S - snGrad(p)|S|),
+               D = eps eps_p/A,  b = H/eps_p + (eps/eps_p) g,
            D_f the series (harmonic) mean of the two cells' D: at a bed's
            face, where eps jumps, the gas passes a free and a packed half
-           cell in series. The cell velocity is then that of its momentum
-           balance with the series pressure gradient of step 4,
-           U = H/A + (eps g - eps_p grad(p)_series)/A, so a bed's first
-           cell has the velocity of its own voidage (a mean with the free
-           cell next to it would give it too little drag: Ergun's pressure
-           drop 10% low on an 8-cell bed). (U = reconstruct(phi)/eps does
-           the same on boxes but runs away within a few steps at the skewed
-           cells next to the axis of the sector mesh.)
+           cell in series. The cell velocity is U = H/A + (eps g - eps_p
+           grad(p))/A with the Gauss gradient of the face pressures at
+           which the two half cells, with the same D and b, pass the
+           solved flux (seriesPressureGradient.H): a box cell's eps U is
+           then the mean of its faces' fluxes, also at a bed's faces and
+           next to an inlet, so the particles there get the drag of the
+           gas that really passes them (with a linear face pressure a
+           bed's first cell gets 3/4 of the bed's gradient: Ergun's
+           pressure drop 10% low on an 8-cell bed)
         4. forces on the particles (ParticleStore::externalForce) from U
-           and the pressure gradient of seriesPressureGradient.H, with
-           face pressures from the cells' steady resistances (drag,
-           convection, viscosity): the particles of a bed feel its
+           and the same pressure gradient: the particles of a bed feel its
            pressure drop
 
     couplingProperties: gas, holdParticles (true: the DEM is not advanced,

@@ -3,27 +3,28 @@
     // Across a face the gas passes two half cells in series (a bed's face:
     // a free half cell and a packed one), so the face conductance D_f is
     // the series (harmonic) mean of the cells' D = eps eps_p/A, and the
-    // cells' driving forces, H/eps_p and (eps/eps_p) g as pressure
+    // cells' driving forces b = H/eps_p + (eps/eps_p) g, as pressure
     // gradients, are averaged:
-    //     phi = D_f ((H/eps_p)_f . S + (eps g/eps_p)_f . S - snGrad(p)|S|)
+    //     phi = D_f (b_f . S - snGrad(p)|S|)
     // (in a uniform region the usual eps (HbyA_f . S - eps_p snGrad(p)|S|/A)).
     const volScalarField rAU(1.0/UEqn.A());
     volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 
+    // The cells' conductance D and driving force b (the forces other than
+    // the pressure, as a pressure gradient)
+    const volScalarField conductance
+    (
+        "conductance", voidage*pressureVoidage*rAU
+    );
+    const volVectorField drive
+    (
+        "drive", HbyA/(pressureVoidage*rAU) + voidage/pressureVoidage*g
+    );
     const surfaceScalarField pressureDiffusivity
     (
-        "pressureDiffusivity",
-        1.0/fvc::interpolate(1.0/(voidage*pressureVoidage*rAU))
+        "pressureDiffusivity", 1.0/fvc::interpolate(1.0/conductance)
     );
-    surfaceScalarField phiHbyA
-    (
-        "phiHbyA",
-        pressureDiffusivity
-       *(
-            fvc::flux(HbyA/(pressureVoidage*rAU))
-          + fvc::interpolate(voidage/pressureVoidage)*(g & mesh.Sf())
-        )
-    );
+    surfaceScalarField phiHbyA("phiHbyA", pressureDiffusivity*fvc::flux(drive));
 
     // Fixed-flux pressure patches (walls, velocity inlets with gravity):
     // the superficial flux eps_b U_b . S exactly
@@ -78,36 +79,13 @@
     }
 
     p.relax();
-    // The particles' pressure gradient (seriesPressureGradient.H): face
-    // pressures from the steady resistances of the half cells, drag K/rho,
-    // convection |U|/h and viscosity nu/h^2 (h = V^(1/3)), and their body
-    // forces, so that a packed cell next to free gas sees the free cell's
-    // pressure at their face.
-    {
-        volScalarField resistance
-        (
-            IOobject("resistance", runTime.timeName(), mesh),
-            mesh,
-            dimensionedScalar(dimless/dimTime, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        );
-        const scalarField h(cbrt(mesh.V().field()));
-        resistance.primitiveFieldRef() =
-            coupling.dragCoefficient().primitiveField()/rho.value()
-          + mag(U.primitiveField())/h + nu.value()/sqr(h);
-        resistance.correctBoundaryConditions();
-        gradP = seriesPressureGradient
-        (
-            p, voidage*pressureVoidage/resistance,
-            voidage/pressureVoidage*g
-        );
-    }
-    // The cell velocity from its momentum balance with the pressure
-    // gradient of the face pressures above (the series gradient): a cell at
-    // a bed's face gets the velocity of its own voidage, not a mean with
-    // the free cell next to it. (U = reconstruct(phi)/eps does that too,
-    // but runs away within a few steps on the skewed cells of the sector
-    // mesh next to its axis.)
+    // The pressure gradient of the corrector and of the particles' force
+    // (seriesPressureGradient.H): face pressures where the two half cells,
+    // with the conductance D and the drives of the flux above, pass the
+    // solved flux, so the cell velocity below is the flux's (a box cell's
+    // eps U is the mean of its faces' fluxes), at a bed's faces and next
+    // to the inlet too
+    gradP = seriesPressureGradient(p, phi, conductance, drive);
     U = HbyA + rAU*(voidage*g - pressureVoidage*gradP);
     U.correctBoundaryConditions();
 }

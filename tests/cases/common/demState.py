@@ -17,6 +17,7 @@ def read_particles(path):
         particles.append({
             "id": int(t[0]), "material": int(t[1]), "sizeClass": int(t[2]),
             "radius": h[0], "x": h[1], "y": h[2], "z": h[3],
+            "vx": h[4], "vy": h[5], "vz": h[6],
             "speed": math.sqrt(h[4]**2 + h[5]**2 + h[6]**2),
         })
     return particles
