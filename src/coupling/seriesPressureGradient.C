@@ -10,7 +10,7 @@ tmp<volVectorField> seriesPressureGradient
     const volScalarField& p,
     const surfaceScalarField& phi,
     const volScalarField& conductance,
-    const volVectorField& bodyForce
+    const volVectorField& drive
 )
 {
     const fvMesh& mesh = p.mesh();
@@ -32,8 +32,8 @@ tmp<volVectorField> seriesPressureGradient
         const scalar dP = conductance[P], dN = conductance[N];
         pFace[facei] =
         (
-            dP*(p[P] + (bodyForce[P] & (xf - centres[P])))
-          + dN*(p[N] + (bodyForce[N] & (xf - centres[N])))
+            dP*(p[P] + (drive[P] & (xf - centres[P])))
+          + dN*(p[N] + (drive[N] & (xf - centres[N])))
         )/(dP + dN);
     }
     forAll(mesh.boundary(), patchi)
@@ -52,7 +52,7 @@ tmp<volVectorField> seriesPressureGradient
             const fvPatchScalarField& db = conductance.boundaryField()[patchi];
             const scalarField dP(db.patchInternalField());
             const scalarField dN(db.patchNeighbourField());
-            const fvPatchVectorField& bb = bodyForce.boundaryField()[patchi];
+            const fvPatchVectorField& bb = drive.boundaryField()[patchi];
             const vectorField bP(bb.patchInternalField());
             const vectorField bN(bb.patchNeighbourField());
             pf =
@@ -77,7 +77,7 @@ tmp<volVectorField> seriesPressureGradient
             {
                 const label P = cells[facei];
                 pf[facei] =
-                    p[P] + (bodyForce[P] & (xf[facei] - centres[P]))
+                    p[P] + (drive[P] & (xf[facei] - centres[P]))
                   - phib[facei]/(magSf[facei]*deltaCoeffs[facei]*conductance[P]);
             }
         }

@@ -55,7 +55,7 @@ tmp<volVectorField> seriesPressureGradient
     const volScalarField& p,
     const surfaceScalarField& phi,
     const volScalarField& conductance,
-    const volVectorField& bodyForce
+    const volVectorField& drive
 );
 
 } // End namespace Foam
