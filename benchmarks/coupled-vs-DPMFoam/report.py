@@ -52,8 +52,10 @@ if second:
           f"({dpmWall/secondWall:.1f}x faster than DPMFoam), "
           f"bed dp {dpSecond:.2f} Pa ({100*(dpSecond - dpDpm)/dpDpm:+.1f}%; last step {series[second][1][-1]:.2f})")
 # Before the cloud reaches the plate (2-10 ms) the flow is steady, free of
-# the bubbling's step-to-step scatter; then the cloud lands (10-50 ms).
-for lo, hi in ((0.002, 0.01), (0.01, 0.05)):
+# the bubbling's step-to-step scatter; then the cloud lands (10-50 ms), the
+# bed packs and its pressure drop climbs (0.05-0.1 s) and it lifts towards
+# its weight (0.1-0.2 s).
+for lo, hi in ((0.002, 0.01), (0.01, 0.05), (0.05, 0.1), (0.1, 0.2)):
     if simTime <= lo:
         continue
     hi = min(hi, simTime)
