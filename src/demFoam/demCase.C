@@ -873,12 +873,9 @@ void demCase::runAlone(Time& runTime)
     {
         ++runTime;
         evolveTo(runTime.value());
-        if (runTime.writeTime())
-        {
-            write();
-            runTime.write();
-        }
-        // (the master's clock decides: a report is collective)
+        // (the master's clock decides: a report is collective; it comes
+        // before the write, which drops the contact list and ghosts as a
+        // restart would)
         bool due = runTime.elapsedClockTime() - lastReport >= reportSeconds;
         Pstream::scatter(due);
         reported = runTime.writeTime() || due;
@@ -886,6 +883,11 @@ void demCase::runAlone(Time& runTime)
         {
             report(Info);
             lastReport = runTime.elapsedClockTime();
+        }
+        if (runTime.writeTime())
+        {
+            write();
+            runTime.write();
         }
     }
     if (!reported)

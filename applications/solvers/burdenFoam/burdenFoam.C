@@ -396,8 +396,10 @@ int main(int argc, char *argv[])
         runTime.write();
         if (runTime.writeTime())
         {
-            dem.write();
+            // (reported first: writing drops the contact list and ghosts,
+            // as a restart would)
             dem.report(Info);
+            dem.write();
             lastWrittenTime = runTime.timeName();
         }
         runTime.printExecutionTime(Info);
