@@ -9,6 +9,7 @@ does); a second one (other coupling settings) is reported beside it.
 """
 import glob
 import os
+import re
 import sys
 
 import numpy as np
@@ -30,6 +31,33 @@ def meanOver(series, lo, hi):
     """dp averaged over the steps with lo < t <= hi."""
     t, p = series
     return p[(t > lo) & (t <= hi)].mean()
+
+def voidageProfile(case, time):
+    """The void fraction of each cell layer (the tutorial's 2 x 30 x 90
+    cells, x fastest, z slowest) at a written time, from DPMFoam's
+    alpha.air or our voidage; None if that time was not written."""
+    folder = os.path.join(case, f"{time:g}")
+    for name in ("alpha.air", "voidage"):
+        path = os.path.join(folder, name)
+        if os.path.isfile(path):
+            text = open(path).read()
+            match = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+            values = np.array(text[match.end():].split(")")[0].split(), float)
+            if len(values) != int(match.group(1)) or len(values) != 90*30*2:
+                sys.exit(f"report.py: {path}: expected 5400 cells (2 x 30 x 90)")
+            return values.reshape(90, 30*2).mean(axis=1)
+    return None
+
+def describeBed(profile):
+    """The packed layer (cell layers below eps 0.6) and the cloud's top
+    (the highest layer below 0.8) of a void fraction profile."""
+    dz = H/len(profile)
+    packed = profile < 0.6
+    packedHeight = packed.sum()*dz
+    top = (np.nonzero(profile < 0.8)[0].max() + 1)*dz if (profile < 0.8).any() else 0.0
+    packedVoidage = profile[packed].mean() if packed.any() else float("nan")
+    return (f"packed layer (eps < 0.6) {1000*packedHeight:.0f} mm at mean eps {packedVoidage:.3f}, "
+            f"lowest 10 mm at {profile[:2].mean():.3f}, cloud top (eps < 0.8) {1000*top:.0f} mm")
 
 series = {case: dp(case) for case in cases}
 weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)   # buoyant, per area
@@ -67,27 +95,53 @@ for lo, hi in ((0.002, 0.01), (0.01, 0.05), (0.05, 0.1), (0.1, 0.2)):
             line += f", {label} {value:.1f} Pa ({100*(value - reference)/reference:+.1f}%)"
     print(line)
 print(f"(buoyant bed weight over the cross-section: {weight:.1f} Pa)")
+# The bed each code has formed: its pressure drop follows the packed layer
+# (Ergun's (1 - eps)^2/eps^3 changes by 20% for 0.02 in eps near 0.4)
+names = {dpm: "DPMFoam", ours: "burdenFoam", second: "the second"}
+profileTimes = (0.5*simTime, simTime)
+profiles = {}
+for time in profileTimes:
+    for case in cases:
+        profile = voidageProfile(case, time)
+        if profile is not None:
+            profiles[case, time] = profile
+            print(f"bed at {time:g} s, {names[case]}: {describeBed(profile)}")
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-figure, axes = plt.subplots(figsize=(8, 4.5))
+figure, (axes, profileAxes) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [3, 1]})
 window = 50   # steps: 1 ms
 curves = [(dpm, "DPMFoam", "tab:blue"), (ours, "burdenFoam", "tab:orange")]
 if second:
     curves.append((second, "burdenFoam, cell gas velocity, 1 smoothing pass", "tab:green"))
+meanTop = 0.0
 for case, label, colour in curves:
     t, p = series[case]
     axes.plot(t, p, color=colour, lw=0.3, alpha=0.3)
     if len(p) >= window:
         mean = np.convolve(p, np.ones(window)/window, "valid")
-        axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)")
+        axes.plot(t[window - 1:], mean, color=colour, lw=1.5, label=f"{label} (1 ms running mean; every step faint)",
+                  zorder=3 if case == dpm else 2)
+        meanTop = max(meanTop, mean.max())
 axes.axhline(weight, color="k", ls="--", lw=0.8, label="buoyant bed weight / area")
 axes.set_xlabel("simulated time [s]")
 axes.set_ylabel("bed pressure drop [Pa]")
-axes.set_ylim(0, 1.5*weight)
+axes.set_ylim(0, max(1.5*weight, 1.1*meanTop))
 axes.legend(fontsize=8, loc="lower right")
 axes.set_title("Goldschmidt column, 24,750 spheres of 2.5 mm, 1.875 m/s")
+layerHeights = (np.arange(90) + 0.5)*H/90
+for case, label, colour in curves:
+    for time, style in zip(profileTimes, (":", "-")):
+        if (case, time) in profiles:
+            profileAxes.plot(profiles[case, time], 1000*layerHeights, color=colour, ls=style, lw=1.2,
+                             label=f"{label.split(',')[0]}, {time:g} s" if case != second else None)
+profileAxes.set_xlabel("void fraction (mean of a cell layer)")
+profileAxes.set_ylabel("height [mm]")
+profileAxes.set_xlim(0.3, 1.0)
+profileAxes.set_ylim(0, 1000*H)
+profileAxes.legend(fontsize=7, loc="upper left")
+profileAxes.set_title("the bed", fontsize=10)
 figure.tight_layout()
 png = os.path.join(os.path.dirname(os.path.abspath(dpm)), "pressureDrop.png")
 figure.savefig(png, dpi=120)
