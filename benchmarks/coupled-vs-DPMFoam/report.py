@@ -7,26 +7,17 @@ Usage: report.py DPMFOAM_CASE BURDENFOAM_CASE SIMULATED_S DPMFOAM_WALL_S BURDENF
 The first burdenFoam case is the one compared (it samples the gas as DPMFoam
 does); a second one (other coupling settings) is reported beside it.
 """
-import glob
 import os
 import re
 import sys
 
 import numpy as np
 
+from goldschmidt import H, g, pressureDrop, rho
+
 dpm, ours, simTime, dpmWall, oursWall = sys.argv[1], sys.argv[2], *map(float, sys.argv[3:6])
 second, secondWall = (sys.argv[6], float(sys.argv[7])) if len(sys.argv) > 7 else (None, None)
 cases = [dpm, ours] + ([second] if second else [])
-rho, g, H = 1.2, 9.81, 0.45
-
-def dp(case):
-    """The bed's dynamic pressure drop of every step: time, dp."""
-    def patchMean(name):
-        return np.loadtxt(glob.glob(f"{case}/postProcessing/{name}/0/surfaceFieldValue.dat")[0])
-    bottom, top = patchMean("bottomPressure"), patchMean("topPressure")
-    n = min(len(bottom), len(top))
-    return bottom[:n, 0], rho*(bottom[:n, 1] - top[:n, 1]) - rho*g*H
-
 def meanOver(series, lo, hi):
     """dp averaged over the steps with lo < t <= hi."""
     t, p = series
@@ -59,7 +50,7 @@ def describeBed(profile):
     return (f"packed layer (eps < 0.6) {1000*packedHeight:.0f} mm at mean eps {packedVoidage:.3f}, "
             f"lowest 10 mm at {profile[:2].mean():.3f}, cloud top (eps < 0.8) {1000*top:.0f} mm")
 
-series = {case: dp(case) for case in cases}
+series = {case: pressureDrop(case) for case in cases}
 weight = 24750*np.pi/6*0.0025**3*(2526 - rho)*g/(0.015*0.15)   # buoyant, per area
 # The second half of the run: the first holds the start of the flow and the
 # initial cloud settling.

@@ -18,40 +18,21 @@ Usage:
   sameParticles.py report WORK TIME [TIME ...]          the comparison table
 """
 import os
-import re
 import sys
 
-import numpy as np
-
-rho, g, H = 1.2, 9.81, 0.45
-
-
-def cloudVectors(folder, name):
-    """A vector field of DPMFoam's kinematicCloud, in its particles' order."""
-    text = open(os.path.join(folder, "lagrangian", "kinematicCloud", name)).read()
-    number = r"([-0-9.eE+]+)"
-    return [tuple(map(float, v)) for v in
-            re.findall(rf"\(\s*{number}\s+{number}\s+{number}\s*\)", text)]
+from goldschmidt import pressureDrop, vectors
 
 
 def writeState(timeFolder, statePath):
     sys.path.insert(0, os.path.join(os.environ["BURDENFOAM_DIR"], "tests", "cases", "common"))
     from demState import write_particles
-    positions, velocities = cloudVectors(timeFolder, "positions"), cloudVectors(timeFolder, "U")
+    cloud = os.path.join(timeFolder, "lagrangian", "kinematicCloud")
+    positions, velocities = vectors(os.path.join(cloud, "positions")), vectors(os.path.join(cloud, "U"))
     if len(positions) != len(velocities) or not positions:
         sys.exit(f"sameParticles.py: {timeFolder}: {len(positions)} positions, {len(velocities)} velocities")
     write_particles(statePath, [{"radius": 0.00125, "x": x, "y": y, "z": z, "vx": u, "vy": v, "vz": w}
                                 for (x, y, z), (u, v, w) in zip(positions, velocities)])
     print(f"sameParticles: {len(positions)} particles of DPMFoam at {os.path.basename(timeFolder)} s")
-
-
-def pressureDrop(case):
-    """The bed's dynamic pressure drop of every step: time, dp."""
-    def patchMean(name):
-        return np.loadtxt(os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat"))
-    bottom, top = patchMean("bottomPressure"), patchMean("topPressure")
-    n = min(len(bottom), len(top))
-    return bottom[:n, 0], rho*(bottom[:n, 1] - top[:n, 1]) - rho*g*H
 
 
 def report(work, times):
