@@ -75,6 +75,7 @@ Decomposition::Decomposition(Communicator& communicator, Partition& partition)
 
 void Decomposition::distribute(System& system)
 {
+    partition_.update(system, comm_);
     ParticleStore& p = system.particles();
     const std::size_t n = p.nLocal;
     Bytes mine(n);
@@ -109,6 +110,7 @@ void Decomposition::distribute(System& system)
 
 std::vector<int> Decomposition::claim
 (
+    Partition& partition,
     const std::vector<Vec3>& position,
     const std::vector<Label>& id
 )
@@ -134,7 +136,7 @@ std::vector<int> Decomposition::claim
         {
             const Vec3 x = getVector(in);
             const Label particle = in.get<Label>();
-            if (partition_.contains(x, particle))
+            if (partition.contains(x, particle))
             {
                 out.put(k);
             }
@@ -467,6 +469,7 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
 
 void Decomposition::exchange(System& system, double contactRange)
 {
+    partition_.update(system, comm_);
     ParticleStore& p = system.particles();
     // Springs that arrive (with those held by distribute) are added once
     // all particles are in place.
@@ -486,7 +489,7 @@ void Decomposition::exchange(System& system, double contactRange)
             index.push_back(i);
         }
     }
-    const std::vector<int> owner = claim(position, id);
+    const std::vector<int> owner = claim(partition_, position, id);
     std::vector<std::vector<std::size_t>> leaving(nRanks());
     for (std::size_t k = 0; k < owner.size(); ++k)
     {
@@ -611,6 +614,65 @@ bool Decomposition::updateHalo
         }
     }
     return rebuild;
+}
+
+ParticleStore Decomposition::ownedBy(Partition& other, System& system)
+{
+    ParticleStore& p = system.particles();
+    Bytes kept;
+    ByteWriter keep(kept);
+    std::vector<Vec3> position;
+    std::vector<Label> id;
+    std::vector<std::size_t> index;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
+        // (a particle may be up to its reach out of a periodic domain
+        // between two list builds: its image inside is tested)
+        Eigen::Matrix3d rotation;
+        const Vec3 x = system.periodic().wrappedPoint(p.position[i], rotation);
+        if (other.contains(x, p.id[i]))
+        {
+            p.packLocal(i, keep);
+        }
+        else
+        {
+            position.push_back(x);
+            id.push_back(p.id[i]);
+            index.push_back(i);
+        }
+    }
+    const std::vector<int> owner = claim(other, position, id);
+    std::vector<Bytes> send(nRanks());
+    for (std::size_t k = 0; k < owner.size(); ++k)
+    {
+        if (owner[k] < 0)
+        {
+            p.packLocal(index[k], keep);    // in no part: stays
+        }
+        else
+        {
+            ByteWriter w(send[owner[k]]);
+            p.packLocal(index[k], w);
+        }
+    }
+    std::vector<Bytes> received = comm_.allToAll(send);
+    received[rank()].swap(kept);
+
+    ParticleStore grouped;
+    const std::unordered_map<Label, int> none;
+    for (const Bytes& bytes : received)
+    {
+        ByteReader in(bytes);
+        while (!in.done())
+        {
+            grouped.unpackLocal(in, -1, none);
+        }
+    }
+    return grouped;
 }
 
 std::vector<Obstacle> Decomposition::ownedNear

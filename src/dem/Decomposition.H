@@ -28,9 +28,12 @@
 // (System::springsOf, addSprings), so a contact keeps its history through
 // migration and through a partner's arrival in the halo.
 //
-// Partition scheme chosen over a geometric one of the DEM's own: it maps
-// onto whatever decomposition decomposePar made (METIS included), and the
-// coupling then needs no communication of particles.
+// The coupled solver owns particles by the mesh's cells: that maps onto
+// whatever decomposition decomposePar made (METIS included), and the
+// coupling then needs no communication of particles. A DEM-only run needs
+// no cells and may own them by a part that follows the load instead
+// (BalancedWedges.H); its cloud output is then regrouped by cells
+// (ownedBy).
 #pragma once
 
 #include "Communicator.H"
@@ -55,6 +58,10 @@ public:
     // Whether this rank's part holds x, the centre of particle `id` (the id
     // lets a search start from where the particle was last found).
     virtual bool contains(const Vec3& x, Label id) = 0;
+
+    // Called by all ranks together before ownership is settled (distribute
+    // and every exchange): a part that follows the load may move here.
+    virtual void update(const System&, Communicator&) {}
 };
 
 struct Obstacle
@@ -100,6 +107,11 @@ public:
         const Vec3& upper
     );
 
+    // For output by another partition (the mesh's cloud): the owned
+    // particles of all ranks that `other` gives this rank, and those of this
+    // rank's own that it gives to none. Ownership is unchanged.
+    ParticleStore ownedBy(Partition& other, System& system);
+
     // Halo copies held here, for the log.
     std::size_t nHalo() const { return nHalo_; }
     long nMigrated() const { return nMigrated_; }
@@ -121,10 +133,11 @@ private:
     std::size_t nHalo_ = 0;
     long nMigrated_ = 0;
 
-    // For this rank's candidates: the lowest rank whose part holds each,
-    // or -1.
+    // For this rank's candidates: the lowest other rank whose part of
+    // `partition` holds each, or -1.
     std::vector<int> claim
     (
+        Partition& partition,
         const std::vector<Vec3>& position,
         const std::vector<Label>& id
     );

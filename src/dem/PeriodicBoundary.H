@@ -92,6 +92,10 @@ public:
     // domain by up to its reach without being wrapped yet.
     Vec3 wrappedPoint(const Vec3& x, Eigen::Matrix3d& rotation) const;
 
+    // Rotational: the azimuth of x about the axis from the zero
+    // direction, in [0, 2 pi) (the sector is [0, sectorAngle())).
+    double azimuth(const Vec3& x) const;
+
     // Distance from x to the fundamental domain (0 inside).
     double distanceToDomain(const Vec3& x) const;
 
@@ -129,8 +133,6 @@ private:
     std::vector<ImageShift> shifts_;
     std::vector<Eigen::Matrix3d> rotations_;
     std::vector<Vec3> translations_;
-
-    double azimuth(const Vec3& x) const;    // in [0, 2 pi)
 };
 
 } // namespace dem

@@ -127,7 +127,7 @@ dem::InsertionRegion readRegion(const dictionary& d)
 } // namespace
 
 
-demCase::demCase(const Time& runTime, const polyMesh* mesh)
+demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
 :
     runTime_(runTime),
     properties_
@@ -164,17 +164,87 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh)
         }
         communicator_.reset(new pstreamCommunicator());
         partition_.reset(new meshPartition(*mesh));
-        decomposition_.reset
-        (
-            new dem::Decomposition(*communicator_, *partition_)
-        );
     }
     read();
+    if (Pstream::parRun())
+    {
+        if (!coupled)
+        {
+            readWedges(runTime);
+        }
+        dem::Partition& owner =
+            wedges_ ? static_cast<dem::Partition&>(*wedges_) : *partition_;
+        decomposition_.reset(new dem::Decomposition(*communicator_, owner));
+        Info<< "DEM: particles owned by "
+            << (wedges_ ? "azimuthal wedges that follow the load" : "the processors' cells")
+            << nl << endl;
+    }
     simulation_->system().setDecomposition(decomposition_.get());
     restart();
     lastReport_.time = simulation_->system().time();
     lastReport_.steps = simulation_->system().stepCount();
     lastReport_.rebuilds = simulation_->system().nRebuilds();
+}
+
+
+void demCase::readWedges(const Time& runTime)
+{
+    const dem::PeriodicBoundary& periodic = simulation_->system().periodic();
+    const bool sector =
+        periodic.kind() == dem::PeriodicBoundary::Kind::rotational;
+    const dictionary empty;
+    const dictionary& d = properties_.found("decomposition")
+      ? properties_.subDict("decomposition") : empty;
+    const word method =
+        d.lookupOrDefault<word>("method", sector ? "balancedWedges" : "cells");
+    if (method == "cells")
+    {
+        return;
+    }
+    if (method != "balancedWedges")
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'method' = " << method
+            << " is not one of (balancedWedges cells)" << exit(FatalIOError);
+    }
+    if (!sector)
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'method' = balancedWedges needs a rotational periodic"
+            << " sector (entry 'periodic')" << exit(FatalIOError);
+    }
+    dem::WedgeBalance balance;
+    balance.interval =
+        d.lookupOrDefault<label>("balanceInterval", balance.interval);
+    if (balance.interval < 1)
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'balanceInterval' = " << balance.interval
+            << " must be >= 1" << exit(FatalIOError);
+    }
+    if (d.found("sleepingWeight"))
+    {
+        balance.sleepingWeight =
+            getInRange(d, "sleepingWeight", 0, 1, "[0, 1]");
+    }
+    // Busy: wall time less the time in collective operations
+    const pstreamCommunicator& comm = *communicator_;
+    const auto start = std::chrono::steady_clock::now();
+    wedges_.reset
+    (
+        new dem::BalancedWedges
+        (
+            periodic, Pstream::myProcNo(), Pstream::nProcs(),
+            [&comm, start]()
+            {
+                return std::chrono::duration<double>
+                (
+                    std::chrono::steady_clock::now() - start
+                ).count() - comm.seconds();
+            },
+            balance
+        )
+    );
 }
 
 
@@ -709,8 +779,18 @@ void demCase::write() const
     }
     if (cloud_)
     {
-        const label outside =
-            returnReduce(cloud_->write(simulation_->system()), sumOp<label>());
+        dem::System& system = simulation_->system();
+        const label outside = returnReduce
+        (
+            wedges_
+          ? cloud_->write
+            (
+                decomposition_->ownedBy(*partition_, system),
+                system.periodic()
+            )
+          : cloud_->write(system.particles(), system.periodic()),
+            sumOp<label>()
+        );
         if (outside > 0)
         {
             Info<< "DEM: " << outside << " particles outside the mesh are"
@@ -820,6 +900,15 @@ void demCase::report(Ostream& os) const
             << 100*returnReduce(communicationShare, maxOp<scalar>()) << "%"
             << ", migrations "
             << returnReduce(label(decomposition_->nMigrated()), sumOp<label>());
+        if (wedges_)
+        {
+            line<< ", wedge cuts";
+            for (const double cut : wedges_->cuts())
+            {
+                line<< " " << cut*180/dem::pi;
+            }
+            line<< " deg";
+        }
     }
     long deferred = 0;
     for (const dem::Inserter& inserter : simulation_->inserters())

@@ -15,8 +15,21 @@ Description
     allowed range. A run started from a written time (startFrom
     latestTime) continues exactly from that time's demState.
 
-    Parallel (-parallel, on the decomposed mesh): the DEM is decomposed as
-    the mesh is (parallelDem.H, src/dem/Decomposition.H). Each processor
+    Parallel (-parallel, on the decomposed mesh): in a coupled run each
+    processor owns the particles in its cells (parallelDem.H,
+    src/dem/Decomposition.H), where the coupling maps them. A DEM-only run
+    of a rotational sector owns them by default by azimuthal wedges whose
+    cuts follow the measured load (src/dem/BalancedWedges.H), set by the
+    optional dictionary
+
+        decomposition
+        {
+            method          balancedWedges;   // or cells
+            balanceInterval 20;     // list builds between moves, >= 1
+            sleepingWeight  0.05;   // a resting particle's, in [0, 1]
+        }
+
+    and writes its cloud regrouped by the processors' cells. Each processor
     writes processorN/<time>/demState with the particles it owns; a run
     finds its state there, or else in the undecomposed case's <time>
     folder (a serial state continued in parallel: every processor reads it
@@ -34,6 +47,7 @@ Description
 #include "Time.H"
 #include "IOdictionary.H"
 
+#include "BalancedWedges.H"
 #include "Simulation.H"
 #include "demCloud.H"
 #include "parallelDem.H"
@@ -54,9 +68,11 @@ class demCase
     bool writeVtk_;
     std::unique_ptr<demCloud> cloud_;
 
-    // Parallel runs only
+    // Parallel runs only: the processors' cells, and in a DEM-only run of
+    // a sector the wedges that own the particles instead
     std::unique_ptr<pstreamCommunicator> communicator_;
     std::unique_ptr<meshPartition> partition_;
+    std::unique_ptr<dem::BalancedWedges> wedges_;
     std::unique_ptr<dem::Decomposition> decomposition_;
 
     // Log and progress
@@ -73,6 +89,8 @@ class demCase
     mutable ReportPoint lastReport_;     // rates are over the last interval
 
     void read();
+    //- The wedges of a DEM-only parallel run (demProperties decomposition)
+    void readWedges(const Time& runTime);
     void setTimeStep();
     void restart();
     //- The state files of the current time: this processor's, or the
@@ -84,8 +102,14 @@ class demCase
 public:
 
     //- The DEM of runTime's case; with a mesh, particles are also written
-    //  as the OpenFOAM cloud `particles` at each write.
-    explicit demCase(const Time& runTime, const polyMesh* mesh = nullptr);
+    //  as the OpenFOAM cloud `particles` at each write. Coupled: a
+    //  parallel run owns the particles by the processors' cells.
+    explicit demCase
+    (
+        const Time& runTime,
+        const polyMesh* mesh = nullptr,
+        bool coupled = false
+    );
 
     //- The DEM step, chosen to divide the caller's time step exactly.
     double timeStep() const;

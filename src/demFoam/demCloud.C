@@ -16,10 +16,12 @@ demCloud::demCloud(const polyMesh& mesh, const word& cloudName)
 {}
 
 
-label demCloud::write(const dem::System& system) const
+label demCloud::write
+(
+    const dem::ParticleStore& p,
+    const dem::PeriodicBoundary& periodic
+) const
 {
-    const dem::ParticleStore& p = system.particles();
-    const dem::PeriodicBoundary& periodic = system.periodic();
     const std::size_t n = p.nLocal;
 
     passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());

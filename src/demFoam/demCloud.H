@@ -40,9 +40,14 @@ public:
 
     demCloud(const polyMesh& mesh, const word& cloudName);
 
-    //- Writes the particles of `system` into the mesh's current time
-    //  folder; returns the number outside the mesh (not written).
-    label write(const dem::System& system) const;
+    //- Writes the owned particles of `p` (a periodic domain's) into the
+    //  mesh's current time folder; returns the number outside the mesh
+    //  (not written).
+    label write
+    (
+        const dem::ParticleStore& p,
+        const dem::PeriodicBoundary& periodic
+    ) const;
 
     const word& name() const { return cloudName_; }
 };

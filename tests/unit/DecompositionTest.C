@@ -12,6 +12,11 @@
 // contact forces are taken in another order, and a dense pour amplifies
 // round-off about tenfold every 250 steps, so the runs are kept short;
 // a lost spring or contact shows as 1e-5 m or more within 50 steps.
+//
+// The same with BalancedWedges owning the particles (cuts that move with a
+// load that here is made unequal on purpose), and its two rules: the cuts
+// of a weight histogram and the shares that equalise busy times.
+#include "BalancedWedges.H"
 #include "Decomposition.H"
 #include "Simulation.H"
 #include "TestScenes.H"
@@ -20,6 +25,7 @@
 
 #include <condition_variable>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -182,6 +188,9 @@ struct RunResult
     long migrated = 0;
     std::size_t halo = 0;
     std::size_t asleep = 0;
+    // BalancedWedges only: rank 0's share at the end, moves of the cuts
+    double share0 = 0.5;
+    int moves = 0;
 };
 
 // Spheres thrown onto the settled bed, waking it across the cut and the
@@ -230,7 +239,17 @@ RunResult runSerial(bool sleeping, long steps, const std::string& stateFile)
     return result;
 }
 
-RunResult runTwoRanks(bool sleeping, long steps, const std::string& stateFile)
+// Ranks that own by halves (HalfSector) or by BalancedWedges; for these,
+// rank 1 is made three times slower than rank 0 (its busy clock runs 3 s
+// per particle and step, rank 0's 1 s), so the cuts move towards rank 1's
+// side and particles migrate that would not with fixed halves.
+RunResult runTwoRanks
+(
+    bool sleeping,
+    long steps,
+    const std::string& stateFile,
+    bool balanced
+)
 {
     Hub hub(2);
     std::vector<std::map<Label, State>> parts(2);
@@ -241,9 +260,34 @@ RunResult runTwoRanks(bool sleeping, long steps, const std::string& stateFile)
         threads.emplace_back([&, rank]
         {
             ThreadCommunicator comm(hub, rank);
-            HalfSector part(rank);
-            Decomposition decomposition(comm, part);
             Simulation sim = pour(sleeping);
+            const System& system = sim.system();
+            std::unique_ptr<Partition> part(new HalfSector(rank));
+            BalancedWedges* wedges = nullptr;
+            if (balanced)
+            {
+                WedgeBalance settings;
+                settings.interval = 3;
+                // busy: cost x owned particles x steps, the particles
+                // counted when the clock is read (at each move)
+                const double cost = rank == 1 ? 3.0 : 1.0;
+                long lastStep = 0;
+                double busy = 0;
+                wedges = new BalancedWedges
+                (
+                    system.periodic(), rank, 2,
+                    [&system, cost, lastStep, busy]() mutable
+                    {
+                        busy += cost*system.particles().nOwned()
+                            *(system.stepCount() - lastStep);
+                        lastStep = system.stepCount();
+                        return busy;
+                    },
+                    settings
+                );
+                part.reset(wedges);
+            }
+            Decomposition decomposition(comm, *part);
             sim.system().setDecomposition(&decomposition);
             start(sim, stateFile, rank == 0);
             for (long n = 0; n < steps; ++n)
@@ -257,6 +301,11 @@ RunResult runTwoRanks(bool sleeping, long steps, const std::string& stateFile)
             results[rank].migrated = decomposition.nMigrated();
             results[rank].halo = decomposition.nHalo();
             results[rank].asleep = sim.system().nAsleep();
+            if (wedges)
+            {
+                results[rank].share0 = wedges->shares()[0];
+                results[rank].moves = wedges->nMoves();
+            }
         });
     }
     for (std::thread& t : threads)
@@ -279,10 +328,16 @@ RunResult runTwoRanks(bool sleeping, long steps, const std::string& stateFile)
     return merged;
 }
 
-void compare(bool sleeping, long steps, const std::string& stateFile = "")
+void compare
+(
+    bool sleeping,
+    long steps,
+    const std::string& stateFile = "",
+    bool balanced = false
+)
 {
     const RunResult serial = runSerial(sleeping, steps, stateFile);
-    const RunResult split = runTwoRanks(sleeping, steps, stateFile);
+    const RunResult split = runTwoRanks(sleeping, steps, stateFile, balanced);
 
     ASSERT_GT(serial.states.size(), 500u);
     EXPECT_EQ(split.duplicates, 0u);
@@ -316,6 +371,18 @@ void compare(bool sleeping, long steps, const std::string& stateFile = "")
     EXPECT_LT(dx, 1e-9);
     EXPECT_LT(dv, 1e-7);
     EXPECT_GT(crossedFaces, 0);
+    if (balanced)
+    {
+        // rank 0, three times as fast, ends with about 3/4 of the weight
+        std::printf
+        (
+            "balanced wedges: %d moves, rank 0's share %.3f\n",
+            split.moves, split.share0
+        );
+        EXPECT_GT(split.moves, 10);
+        EXPECT_GT(split.share0, 0.65);
+        EXPECT_LT(split.share0, 0.85);
+    }
 }
 
 } // namespace
@@ -342,4 +409,58 @@ TEST(Decomposition, twoRanksFollowASleepingBedWokenAcrossTheCut)
     }
     compare(true, 1500, file);
     std::remove(file.c_str());
+}
+
+TEST(Decomposition, balancedWedgesFollowTheSerialPourWhileTheirCutsMove)
+{
+    compare(false, 2000, "", true);
+}
+
+// A uniform weight is cut at the shares' angles, a concentrated one within
+// the bin that holds the share's end (linear in the bin).
+TEST(BalancedWedges, cutsAtTheCumulativeShares)
+{
+    const double sector = M_PI/4;
+    const std::vector<double> uniform(100, 2.0);
+    std::vector<double> cuts = wedgeCuts(uniform, {0.3, 0.7}, sector);
+    ASSERT_EQ(cuts.size(), 3u);
+    EXPECT_DOUBLE_EQ(cuts[0], 0.0);
+    EXPECT_NEAR(cuts[1], 0.3*sector, 1e-12);
+    EXPECT_DOUBLE_EQ(cuts[2], sector);
+
+    std::vector<double> heap(100, 0.0);
+    heap[10] = 1; heap[60] = 3;         // a quarter, then three quarters
+    cuts = wedgeCuts(heap, {0.25, 0.25, 0.5}, sector);
+    EXPECT_NEAR(cuts[1], 11*sector/100, 1e-12);     // end of bin 10
+    EXPECT_NEAR(cuts[2], (60 + 1.0/3)*sector/100, 1e-12);
+
+    cuts = wedgeCuts(std::vector<double>(100, 0.0), {0.5, 0.5}, sector);
+    EXPECT_NEAR(cuts[1], 0.5*sector, 1e-12);        // nothing to weigh
+}
+
+// Rank 1 twice as costly per weight: the shares that equalise the busy
+// times are 2/3 and 1/3; a relaxation of 0.5 goes half-way from equal
+// shares, and the iteration reaches them.
+TEST(BalancedWedges, sharesEqualiseTheBusyTimes)
+{
+    WedgeBalance settings;
+    std::vector<double> shares{0.5, 0.5};
+    shares = balancedShares(shares, {1.0, 2.0}, {100.0, 100.0}, settings);
+    EXPECT_NEAR(shares[0], 0.5 + 0.5*(2.0/3 - 0.5), 1e-12);
+    for (int k = 0; k < 40; ++k)
+    {
+        // busy time = cost per weight x weight, costs 1 and 2
+        const double w0 = 300*shares[0], w1 = 300*shares[1];
+        shares = balancedShares(shares, {w0, 2*w1}, {w0, w1}, settings);
+    }
+    EXPECT_NEAR(shares[0], 2.0/3, 1e-9);
+    EXPECT_NEAR(shares[1], 1.0/3, 1e-9);
+
+    // nothing measured: unchanged; a starved rank keeps its least share
+    EXPECT_EQ(balancedShares({0.4, 0.6}, {0.0, 1.0}, {1.0, 1.0}, settings),
+              (std::vector<double>{0.4, 0.6}));
+    settings.relaxation = 1;
+    shares = balancedShares({0.5, 0.5}, {1.0, 1000.0}, {1.0, 1.0}, settings);
+    EXPECT_NEAR(shares[1], 0.05, 1e-12);
+    EXPECT_NEAR(shares[0], 0.95, 1e-12);
 }

@@ -211,7 +211,7 @@ int main(int argc, char *argv[])
 
     #include "createMesh.H"
 
-    demCase dem(runTime, &mesh);
+    demCase dem(runTime, &mesh, true);
     const label nSubSteps =
         label(std::round(runTime.deltaTValue()/dem.timeStep()));
     Info<< "DEM: time step " << dem.timeStep() << " s, " << nSubSteps
