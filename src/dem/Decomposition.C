@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace dem
@@ -35,14 +35,14 @@ struct Occupancy
 };
 
 // Index of each halo copy by id.
-std::unordered_map<Label, int> haloIndexOf(const ParticleStore& p)
+IdIndex haloIndexOf(const ParticleStore& p)
 {
-    std::unordered_map<Label, int> index;
+    IdIndex index(p.nLocal - p.nOwned());
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
         if (p.isHalo(i))
         {
-            index.emplace(p.id[i], int(i));
+            index.insert(p.id[i], int(i));
         }
     }
     return index;
@@ -208,7 +208,7 @@ void Decomposition::unpack
     ParticleStore& p,
     ByteReader& in,
     int owner,
-    const std::unordered_map<Label, int>& haloIndex,
+    const IdIndex& haloIndex,
     std::vector<System::PairSpring>& arrived
 )
 {
@@ -246,7 +246,7 @@ void Decomposition::migrate
     system.removeParticles(gone, true);     // they bring their loads
     nMigrated_ += long(gone.size());
     const std::vector<Bytes> received = comm_.allToAll(send);
-    const std::unordered_map<Label, int> haloIndex = haloIndexOf(p);
+    const IdIndex haloIndex = haloIndexOf(p);
     // A migrant this rank had as a halo copy takes the copy's place.
     for (int r = 0; r < nRanks(); ++r)
     {
@@ -313,7 +313,7 @@ void Decomposition::refreshHalo
     {
         in.emplace_back(bytes);
     }
-    const std::unordered_map<Label, int> haloIndex = haloIndexOf(p);
+    const IdIndex haloIndex = haloIndexOf(p);
     std::vector<std::size_t> drop;
     for (int r = 0; r < nRanks(); ++r)
     {
@@ -324,15 +324,15 @@ void Decomposition::refreshHalo
         const std::uint64_t nDropped = in[r].get<std::uint64_t>();
         for (std::uint64_t k = 0; k < nDropped; ++k)
         {
-            const auto copy = haloIndex.find(in[r].get<Label>());
-            if (copy != haloIndex.end() && p.haloOwner[copy->second] == r)
+            const int copy = haloIndex.find(in[r].get<Label>());
+            if (copy >= 0 && p.haloOwner[copy] == r)
             {
-                drop.push_back(copy->second);
+                drop.push_back(copy);
             }
         }
     }
     system.removeParticles(drop, true);
-    const std::unordered_map<Label, int> none;
+    const IdIndex none;
     for (int r = 0; r < nRanks(); ++r)
     {
         if (r != rank())
@@ -506,8 +506,7 @@ void Decomposition::exchange(System& system, double contactRange)
 
 void Decomposition::indexHalo(const ParticleStore& p)
 {
-    std::unordered_map<Label, int> indexOfId;
-    indexOfId.reserve(p.nLocal);
+    IdIndex indexOfId(p.nLocal);
     std::vector<std::vector<std::pair<Label, int>>> imports(nRanks());
     nHalo_ = 0;
     for (std::size_t i = 0; i < p.nLocal; ++i)
@@ -519,7 +518,7 @@ void Decomposition::indexHalo(const ParticleStore& p)
         }
         else
         {
-            indexOfId.emplace(p.id[i], int(i));
+            indexOfId.insert(p.id[i], int(i));
         }
     }
     for (int r = 0; r < nRanks(); ++r)
@@ -527,7 +526,12 @@ void Decomposition::indexHalo(const ParticleStore& p)
         exportIndex_[r].clear();
         for (const Label particle : exportIds_[r])
         {
-            exportIndex_[r].push_back(indexOfId.at(particle));
+            const int i = indexOfId.find(particle);
+            if (i < 0)
+            {
+                throw std::logic_error("DEM: an exported particle is not here");
+            }
+            exportIndex_[r].push_back(i);
         }
         sentAsleep_[r].clear();
         for (const int i : exportIndex_[r])
@@ -663,7 +667,7 @@ ParticleStore Decomposition::ownedBy(Partition& other, System& system)
     received[rank()].swap(kept);
 
     ParticleStore grouped;
-    const std::unordered_map<Label, int> none;
+    const IdIndex none;
     for (const Bytes& bytes : received)
     {
         ByteReader in(bytes);

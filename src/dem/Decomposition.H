@@ -41,7 +41,6 @@
 #include "System.H"
 #include "Types.H"
 
-#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -159,7 +158,7 @@ private:
         ParticleStore& p,
         ByteReader& in,
         int owner,
-        const std::unordered_map<Label, int>& copies,
+        const IdIndex& copies,
         std::vector<System::PairSpring>& arrived
     );
     // Sends leaving[r] (owned local indices) to rank r to own.

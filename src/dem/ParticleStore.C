@@ -63,16 +63,16 @@ void ParticleStore::unpackLocal
 (
     ByteReader& in,
     int owner,
-    const std::unordered_map<Label, int>& copies
+    const IdIndex& copies
 )
 {
     assert(nGhost() == 0);
-    const auto copy = copies.find(in.get<Label>());
-    if (copy != copies.end())
+    const int copy = copies.find(in.get<Label>());
+    if (copy >= 0)
     {
         // The copy's neighbour-list bookkeeping stays: its springs here
         // are keyed to it.
-        const std::size_t i = copy->second;
+        const std::size_t i = copy;
         const int row = springRow[i], dormant = dormantContacts[i];
         forEachArray
         (

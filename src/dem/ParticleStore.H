@@ -9,10 +9,10 @@
 #pragma once
 
 #include "Communicator.H"
+#include "IdIndex.H"
 #include "Types.H"
 
 #include <Eigen/Core>
-#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -108,7 +108,7 @@ struct ParticleStore
     (
         ByteReader& in,
         int owner,
-        const std::unordered_map<Label, int>& copies
+        const IdIndex& copies
     );
 
     std::size_t size() const { return position.size(); }

@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace dem
@@ -143,16 +142,16 @@ void System::removeParticles(std::vector<std::size_t> indices, bool keepLoads)
     }
     if (!ended.empty())
     {
-        const std::unordered_map<Label, int> index = localIndexOfId();
+        const IdIndex index = localIndexOfId();
         for (const SpringKey& k : ended)
         {
             dormantSprings_.erase(k);
             for (const Label id : {k.a, k.b})
             {
-                const auto found = index.find(id);
-                if (found != index.end())
+                const int found = index.find(id);
+                if (found >= 0)
                 {
-                    --particles_.dormantContacts[found->second];
+                    --particles_.dormantContacts[found];
                 }
             }
         }
@@ -1446,12 +1445,11 @@ void System::setPairSprings(const std::vector<PairSpring>& springs)
     std::fill(p.dormantContacts.begin(), p.dormantContacts.end(), 0);
     // Contacts of two sleeping particles are dormant, as saveSprings files
     // them, so a restarted run lists the same pairs as the one it continues.
-    const std::unordered_map<Label, int> index = localIndexOfId();
+    const IdIndex index = localIndexOfId();
     auto asleepIndex = [&](Label id)
     {
-        const auto found = index.find(id);
-        return found != index.end() && sleep_.enabled && p.asleep[found->second]
-          ? found->second : -1;
+        const int found = index.find(id);
+        return found >= 0 && sleep_.enabled && p.asleep[found] ? found : -1;
     };
     for (const PairSpring& s : springs)
     {
@@ -1550,15 +1548,11 @@ void System::addSprings(const std::vector<PairSpring>& springs)
         return;
     }
     ParticleStore& p = particles_;
-    const std::unordered_map<Label, int> index = localIndexOfId();
+    const IdIndex index = localIndexOfId();
     for (const PairSpring& s : springs)
     {
-        const auto a = index.find(s.idA), b = index.find(s.idB);
-        if
-        (
-            a == index.end() || b == index.end()
-         || (p.isHalo(a->second) && p.isHalo(b->second))
-        )
+        const int a = index.find(s.idA), b = index.find(s.idB);
+        if (a < 0 || b < 0 || (p.isHalo(a) && p.isHalo(b)))
         {
             continue;   // not both here, or a pair no rank lists here
         }
@@ -1567,8 +1561,7 @@ void System::addSprings(const std::vector<PairSpring>& springs)
             s.idA, s.idB, s.relativeImage.x(), s.relativeImage.y(),
             s.relativeImage.z()
         };
-        const bool dormant = sleep_.enabled
-            && p.asleep[a->second] && p.asleep[b->second];
+        const bool dormant = sleep_.enabled && p.asleep[a] && p.asleep[b];
         SpringTable& store = dormant ? dormantSprings_ : restartSprings_;
         if (store.find(key))
         {
@@ -1577,19 +1570,18 @@ void System::addSprings(const std::vector<PairSpring>& springs)
         store.set(key, s.tangentialOverlap);
         if (dormant)
         {
-            ++p.dormantContacts[a->second];
-            ++p.dormantContacts[b->second];
+            ++p.dormantContacts[a];
+            ++p.dormantContacts[b];
         }
     }
 }
 
-std::unordered_map<Label, int> System::localIndexOfId() const
+IdIndex System::localIndexOfId() const
 {
-    std::unordered_map<Label, int> index;
-    index.reserve(particles_.nLocal);
+    IdIndex index(particles_.nLocal);
     for (std::size_t i = 0; i < particles_.nLocal; ++i)
     {
-        index.emplace(particles_.id[i], int(i));
+        index.insert(particles_.id[i], int(i));
     }
     return index;
 }

@@ -72,7 +72,6 @@
 
 #include <array>
 #include <tuple>
-#include <unordered_map>
 #include <vector>
 
 namespace dem
@@ -410,7 +409,7 @@ private:
     Vec3 keyedSpring(std::size_t q, SpringKey& key, int& a) const;
     // Gives list entry q its spring from before the rebuild, if any.
     void recoverSpring(std::size_t q);
-    std::unordered_map<Label, int> localIndexOfId() const;
+    IdIndex localIndexOfId() const;
     int ownerIndex(int j) const
     {
         return particles_.isGhost(j)
