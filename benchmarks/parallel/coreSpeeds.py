@@ -54,6 +54,10 @@ def main():
     # slowest: the ceiling is then a lower bound)
     ceiling = np_runs * min(speed.values())
     print(f"fastest core {fastest}; ceiling on {np_runs} processors with equal shares {ceiling:.2f}x")
+    # shares in proportion to the cores' speeds (the charge's balanced
+    # wedges): the sum of the np fastest
+    by_speed = sum(sorted(speed.values(), reverse=True)[:np_runs])
+    print(f"ceiling on {np_runs} processors with shares by speed {by_speed:.2f}x")
 
 
 if __name__ == "__main__":
