@@ -168,9 +168,27 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
     read();
     if (Pstream::parRun())
     {
-        if (!coupled)
+        if (!coupled && wedgeBalance_)
         {
-            readWedges(runTime);
+            // Busy: wall time less the time in collective operations
+            const pstreamCommunicator& comm = *communicator_;
+            const auto start = std::chrono::steady_clock::now();
+            wedges_.reset
+            (
+                new dem::BalancedWedges
+                (
+                    simulation_->system().periodic(),
+                    Pstream::myProcNo(), Pstream::nProcs(),
+                    [&comm, start]()
+                    {
+                        return std::chrono::duration<double>
+                        (
+                            std::chrono::steady_clock::now() - start
+                        ).count() - comm.seconds();
+                    },
+                    *wedgeBalance_
+                )
+            );
         }
         dem::Partition& owner =
             wedges_ ? static_cast<dem::Partition&>(*wedges_) : *partition_;
@@ -187,7 +205,7 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
 }
 
 
-void demCase::readWedges(const Time& runTime)
+void demCase::readDecomposition()
 {
     const dem::PeriodicBoundary& periodic = simulation_->system().periodic();
     const bool sector =
@@ -199,6 +217,7 @@ void demCase::readWedges(const Time& runTime)
         d.lookupOrDefault<word>("method", sector ? "balancedWedges" : "cells");
     if (method == "cells")
     {
+        wedgeBalance_.reset();
         return;
     }
     if (method != "balancedWedges")
@@ -227,24 +246,7 @@ void demCase::readWedges(const Time& runTime)
         balance.sleepingWeight =
             getInRange(d, "sleepingWeight", 0, 1, "[0, 1]");
     }
-    // Busy: wall time less the time in collective operations
-    const pstreamCommunicator& comm = *communicator_;
-    const auto start = std::chrono::steady_clock::now();
-    wedges_.reset
-    (
-        new dem::BalancedWedges
-        (
-            periodic, Pstream::myProcNo(), Pstream::nProcs(),
-            [&comm, start]()
-            {
-                return std::chrono::duration<double>
-                (
-                    std::chrono::steady_clock::now() - start
-                ).count() - comm.seconds();
-            },
-            balance
-        )
-    );
+    wedgeBalance_ = balance;
 }
 
 
@@ -630,6 +632,7 @@ void demCase::read()
         )
     );
     writeVtk_ = dict.lookupOrDefault<bool>("writeVtk", true);
+    readDecomposition();
 }
 
 

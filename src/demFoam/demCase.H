@@ -54,6 +54,7 @@ Description
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace Foam
@@ -72,6 +73,7 @@ class demCase
     // a sector the wedges that own the particles instead
     std::unique_ptr<pstreamCommunicator> communicator_;
     std::unique_ptr<meshPartition> partition_;
+    std::optional<dem::WedgeBalance> wedgeBalance_;  // method balancedWedges
     std::unique_ptr<dem::BalancedWedges> wedges_;
     std::unique_ptr<dem::Decomposition> decomposition_;
 
@@ -89,8 +91,8 @@ class demCase
     mutable ReportPoint lastReport_;     // rates are over the last interval
 
     void read();
-    //- The wedges of a DEM-only parallel run (demProperties decomposition)
-    void readWedges(const Time& runTime);
+    //- demProperties decomposition (checked in serial runs too)
+    void readDecomposition();
     void setTimeStep();
     void restart();
     //- The state files of the current time: this processor's, or the
