@@ -11,7 +11,7 @@ Description
         manualCoeffs        { dataFile "cellDecomposition"; }
         burdenDecomposeCoeffs
         {
-            method          azimuthal;  // or radial, metis, hierarchical, ...
+            method          azimuthal;  // or radial, bedRings, metis, ...
             particleWeight  20;         // cost of a particle against a cell
             origin          (0 0 0);    // azimuthal: the sector's axis
             axis            (0 0 1);
@@ -37,6 +37,14 @@ Description
     cyclic faces, so each processor holds fewer halo copies and fewer
     processor faces than with wedges, whose cuts run the sector's whole
     radius and meet their neighbours again across the cyclic faces.
+
+    bedRings: rings again, for the gas stage, but balanced on the cells
+    and the particles at once: the cells that hold particles are cut into
+    rings of equal particle numbers, and the others (the gas above the bed)
+    are dealt out by radius so that every processor has as many cells.
+    The coupled step's DEM and mapping then wait for no processor, nor
+    does its gas solve, which radial's rings of equal weight leave with
+    unequal cells (11,469 against 6,081 on the default burden).
 
     Any of OpenFOAM's decomposition methods takes the same weights
     instead.
@@ -111,6 +119,69 @@ labelList equalShares
         const scalar middle = below + 0.5*weight[celli];
         domain[celli] = min(label(nDomains*middle/total), nDomains - 1);
         below += weight[celli];
+    }
+    return domain;
+}
+
+
+// bedRings: the cells holding particles (nParticles > 0) in rings of equal
+// particle numbers, the others dealt out by key (radius) so that every
+// domain has nCells/nDomains cells (a domain whose bed part has more keeps
+// them and gets none).
+labelList bedRings
+(
+    const std::vector<scalar>& key,
+    const labelList& nParticles,
+    const label nDomains
+)
+{
+    std::vector<scalar> bedKey, gasKey;
+    std::vector<label> bedCells, gasCells;
+    DynamicList<scalar> weights;
+    forAll(nParticles, celli)
+    {
+        if (nParticles[celli] > 0)
+        {
+            bedCells.push_back(celli);
+            bedKey.push_back(key[celli]);
+            weights.append(nParticles[celli]);
+        }
+        else
+        {
+            gasCells.push_back(celli);
+            gasKey.push_back(key[celli]);
+        }
+    }
+    const scalarField bedWeight(std::move(weights));
+
+    labelList domain(nParticles.size(), -1);
+    labelList nCells(nDomains, Zero);
+    if (!bedCells.empty())
+    {
+        const labelList bedDomain = equalShares(bedKey, bedWeight, nDomains);
+        forAll(bedDomain, k)
+        {
+            domain[bedCells[k]] = bedDomain[k];
+            ++nCells[bedDomain[k]];
+        }
+    }
+    std::vector<label> order(gasCells.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](label a, label b) { return gasKey[a] < gasKey[b]; }
+    );
+    const scalar target = scalar(nParticles.size())/nDomains;
+    label d = 0;
+    for (const label k : order)
+    {
+        while (d < nDomains - 1 && nCells[d] + 0.5 > target)
+        {
+            ++d;
+        }
+        domain[gasCells[k]] = d;
+        ++nCells[d];
     }
     return domain;
 }
@@ -194,6 +265,7 @@ int main(int argc, char *argv[])
     }
 
     scalarField weight(mesh.nCells(), 1.0);
+    labelList nInCell(mesh.nCells(), Zero);
     const fileName state = startState(runTime);
     label nParticles = 0, nOutside = 0;
     if (!state.empty())
@@ -208,6 +280,7 @@ int main(int argc, char *argv[])
                 continue;
             }
             weight[celli] += particleWeight;
+            ++nInCell[celli];
             ++nParticles;
         }
         Info<< "Particles of " << state << ": " << nParticles
@@ -219,7 +292,11 @@ int main(int argc, char *argv[])
     }
 
     labelList domain;
-    if (method == "azimuthal" || method == "radial")
+    if (method == "bedRings")
+    {
+        domain = bedRings(cylindricalKey(mesh, coeffs, false), nInCell, nDomains);
+    }
+    else if (method == "azimuthal" || method == "radial")
     {
         domain = equalShares
         (
@@ -237,21 +314,19 @@ int main(int argc, char *argv[])
         domain = decomposer->decompose(mesh, mesh.cellCentres(), weight);
     }
 
-    scalarField domainWeight(nDomains, Zero);
     labelList domainCells(nDomains, Zero);
+    labelList domainParticles(nDomains, Zero);
     forAll(domain, celli)
     {
-        domainWeight[domain[celli]] += weight[celli];
         ++domainCells[domain[celli]];
+        domainParticles[domain[celli]] += nInCell[celli];
     }
     Info<< "Method " << method << ", particle weight " << particleWeight
         << nl << "    processor  cells  particles" << nl;
-    forAll(domainWeight, proc)
+    forAll(domainCells, proc)
     {
         Info<< "    " << proc << "  " << domainCells[proc] << "  "
-            << label(std::round((domainWeight[proc] - domainCells[proc])
-                  /max(particleWeight, SMALL)))
-            << nl;
+            << domainParticles[proc] << nl;
     }
 
     labelIOList cellDecomposition
