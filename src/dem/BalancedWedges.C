@@ -136,19 +136,24 @@ BalancedWedges::BalancedWedges
     }
 }
 
+double BalancedWedges::sectorAzimuth(const Vec3& x) const
+{
+    const double sector = periodic_.sectorAngle();
+    const double phi = periodic_.azimuth(x);    // in [0, 2 pi)
+    if (phi < sector)
+    {
+        return phi;
+    }
+    return phi - sector < 2*pi - phi ? sector : 0.0;
+}
+
 int BalancedWedges::wedgeOf(const Vec3& x) const
 {
     if (cuts_.empty())
     {
         throw std::logic_error("BalancedWedges: asked before its first update");
     }
-    const double sector = periodic_.sectorAngle();
-    double phi = periodic_.azimuth(x);      // in [0, 2 pi)
-    if (phi >= sector)
-    {
-        // outside the sector: the nearer face's wedge
-        phi = phi - sector < 2*pi - phi ? sector : 0.0;
-    }
+    const double phi = sectorAzimuth(x);
     const auto above = std::upper_bound(cuts_.begin() + 1, cuts_.end() - 1, phi);
     return int(above - (cuts_.begin() + 1));
 }
@@ -166,7 +171,7 @@ double BalancedWedges::ownedWeight(const System& system) const
     {
         if (!p.isHalo(i))
         {
-            w += p.asleep[i] ? settings_.sleepingWeight : 1.0;
+            w += weightOf(p, i);
         }
     }
     return w;
@@ -179,15 +184,12 @@ std::vector<double> BalancedWedges::histogram(const System& system) const
     std::vector<double> bins(settings_.nBins, 0.0);
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (p.isHalo(i))
+        if (!p.isHalo(i))
         {
-            continue;
+            const double phi = sectorAzimuth(p.position[i]);
+            const int bin = int(phi/sector*settings_.nBins);
+            bins[std::min(bin, settings_.nBins - 1)] += weightOf(p, i);
         }
-        const double phi = periodic_.azimuth(p.position[i]);
-        const int bin = phi < sector
-          ? std::min(int(phi/sector*settings_.nBins), settings_.nBins - 1)
-          : (phi - sector < 2*pi - phi ? settings_.nBins - 1 : 0);
-        bins[bin] += p.asleep[i] ? settings_.sleepingWeight : 1.0;
     }
     return bins;
 }

@@ -108,7 +108,14 @@ private:
     double busyAtMove_ = 0;
     int nMoves_ = 0;
 
+    // x's azimuth in [0, sectorAngle]: outside the sector (not yet
+    // wrapped), that of the nearer face.
+    double sectorAzimuth(const Vec3& x) const;
     int wedgeOf(const Vec3& x) const;
+    double weightOf(const ParticleStore& p, std::size_t i) const
+    {
+        return p.asleep[i] ? settings_.sleepingWeight : 1.0;
+    }
     double ownedWeight(const System& system) const;
     // Each owned particle's weight binned by azimuth (no sum over ranks).
     std::vector<double> histogram(const System& system) const;

@@ -163,6 +163,35 @@ std::vector<int> Decomposition::claim
     return owner;
 }
 
+template<class Point>
+Decomposition::Away Decomposition::notHeld
+(
+    Partition& partition,
+    const ParticleStore& p,
+    const Point& point
+)
+{
+    std::vector<Vec3> position;
+    std::vector<Label> id;
+    Away away;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
+        const Vec3 x = point(i);
+        if (!partition.contains(x, p.id[i]))
+        {
+            position.push_back(x);
+            id.push_back(p.id[i]);
+            away.index.push_back(i);
+        }
+    }
+    away.owner = claim(partition, position, id);
+    return away;
+}
+
 void Decomposition::pack
 (
     System& system,
@@ -476,26 +505,18 @@ void Decomposition::exchange(System& system, double contactRange)
     std::vector<System::PairSpring> arrived;
     arrived.swap(held_);
 
-    // Particles that left this rank's part go to the rank that holds them.
-    std::vector<Vec3> position;
-    std::vector<Label> id;
-    std::vector<std::size_t> index;
-    for (std::size_t i = 0; i < p.nLocal; ++i)
-    {
-        if (!p.isHalo(i) && !partition_.contains(p.position[i], p.id[i]))
-        {
-            position.push_back(p.position[i]);
-            id.push_back(p.id[i]);
-            index.push_back(i);
-        }
-    }
-    const std::vector<int> owner = claim(partition_, position, id);
+    // Particles that left this rank's part go to the rank that holds them
+    // (the rebuild has wrapped them into the domain).
+    const Away away = notHeld
+    (
+        partition_, p, [&p](std::size_t i) { return p.position[i]; }
+    );
     std::vector<std::vector<std::size_t>> leaving(nRanks());
-    for (std::size_t k = 0; k < owner.size(); ++k)
+    for (std::size_t k = 0; k < away.owner.size(); ++k)
     {
-        if (owner[k] >= 0)
+        if (away.owner[k] >= 0)
         {
-            leaving[owner[k]].push_back(index[k]);
+            leaving[away.owner[k]].push_back(away.index[k]);
         }
     }
     migrate(system, leaving, arrived);
@@ -623,48 +644,34 @@ bool Decomposition::updateHalo
 ParticleStore Decomposition::ownedBy(Partition& other, System& system)
 {
     ParticleStore& p = system.particles();
-    Bytes kept;
-    ByteWriter keep(kept);
-    std::vector<Vec3> position;
-    std::vector<Label> id;
-    std::vector<std::size_t> index;
+    // (a particle may be up to its reach out of a periodic domain between
+    // two list builds: its image inside is tested)
+    const PeriodicBoundary& periodic = system.periodic();
+    const Away away = notHeld
+    (
+        other, p,
+        [&](std::size_t i)
+        {
+            Eigen::Matrix3d rotation;
+            return periodic.wrappedPoint(p.position[i], rotation);
+        }
+    );
+    std::vector<int> goesTo(p.nLocal, -1);  // -1: stays
+    for (std::size_t k = 0; k < away.owner.size(); ++k)
+    {
+        goesTo[away.index[k]] = away.owner[k];
+    }
+    std::vector<Bytes> send(nRanks());
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (p.isHalo(i))
+        if (!p.isHalo(i))
         {
-            continue;
-        }
-        // (a particle may be up to its reach out of a periodic domain
-        // between two list builds: its image inside is tested)
-        Eigen::Matrix3d rotation;
-        const Vec3 x = system.periodic().wrappedPoint(p.position[i], rotation);
-        if (other.contains(x, p.id[i]))
-        {
-            p.packLocal(i, keep);
-        }
-        else
-        {
-            position.push_back(x);
-            id.push_back(p.id[i]);
-            index.push_back(i);
-        }
-    }
-    const std::vector<int> owner = claim(other, position, id);
-    std::vector<Bytes> send(nRanks());
-    for (std::size_t k = 0; k < owner.size(); ++k)
-    {
-        if (owner[k] < 0)
-        {
-            p.packLocal(index[k], keep);    // in no part: stays
-        }
-        else
-        {
-            ByteWriter w(send[owner[k]]);
-            p.packLocal(index[k], w);
+            ByteWriter w(send[goesTo[i] < 0 ? rank() : goesTo[i]]);
+            p.packLocal(i, w);
         }
     }
     std::vector<Bytes> received = comm_.allToAll(send);
-    received[rank()].swap(kept);
+    received[rank()].swap(send[rank()]);
 
     ParticleStore grouped;
     const IdIndex none;

@@ -141,6 +141,21 @@ private:
         const std::vector<Label>& id
     );
 
+    // The owned particles that this rank's part of `partition` does not
+    // hold, tested at point(i), and the rank that holds each (claim).
+    struct Away
+    {
+        std::vector<std::size_t> index;
+        std::vector<int> owner;
+    };
+    template<class Point>
+    Away notHeld
+    (
+        Partition& partition,
+        const ParticleStore& p,
+        const Point& point
+    );
+
     // Writes the particles (local indices) whole, with their springs: those
     // held here and those in `arrived` from earlier in this exchange.
     void pack

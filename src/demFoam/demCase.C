@@ -170,22 +170,14 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
     {
         if (!coupled && wedgeBalance_)
         {
-            // Busy: wall time less the time in collective operations
             const pstreamCommunicator& comm = *communicator_;
-            const auto start = std::chrono::steady_clock::now();
             wedges_.reset
             (
                 new dem::BalancedWedges
                 (
                     simulation_->system().periodic(),
                     Pstream::myProcNo(), Pstream::nProcs(),
-                    [&comm, start]()
-                    {
-                        return std::chrono::duration<double>
-                        (
-                            std::chrono::steady_clock::now() - start
-                        ).count() - comm.seconds();
-                    },
+                    [&comm]() { return comm.busySeconds(); },
                     *wedgeBalance_
                 )
             );
@@ -217,7 +209,6 @@ void demCase::readDecomposition()
         d.lookupOrDefault<word>("method", sector ? "balancedWedges" : "cells");
     if (method == "cells")
     {
-        wedgeBalance_.reset();
         return;
     }
     if (method != "balancedWedges")

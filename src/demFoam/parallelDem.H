@@ -61,9 +61,21 @@ public:
     //- Wall time spent in the collective operations so far [s]
     double seconds() const { return seconds_; }
 
+    //- Wall time since construction less seconds(): this processor's own
+    //  work [s] (BalancedWedges weighs the processors by it)
+    double busySeconds() const
+    {
+        return std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start_
+        ).count() - seconds_;
+    }
+
 private:
 
     double seconds_ = 0;
+    const std::chrono::steady_clock::time_point start_ =
+        std::chrono::steady_clock::now();
 
     //- Adds the wall time from its construction to its destruction
     class timed

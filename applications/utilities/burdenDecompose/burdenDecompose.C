@@ -95,6 +95,20 @@ fileName startState(const Time& runTime)
 }
 
 
+// The indices of key in ascending order of key (ties in index order).
+std::vector<label> sortedBy(const std::vector<scalar>& key)
+{
+    std::vector<label> order(key.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](label a, label b) { return key[a] < key[b]; }
+    );
+    return order;
+}
+
+
 // Cells sorted by key and cut into nDomains runs of equal weight: each cell
 // goes to the run whose share of the weight holds its middle.
 labelList equalShares
@@ -104,13 +118,7 @@ labelList equalShares
     const label nDomains
 )
 {
-    std::vector<label> order(key.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](label a, label b) { return key[a] < key[b]; }
-    );
+    const std::vector<label> order = sortedBy(key);
     const scalar total = sum(weight);
     labelList domain(label(key.size()));
     scalar below = 0;
@@ -165,16 +173,9 @@ labelList bedRings
             ++nCells[bedDomain[k]];
         }
     }
-    std::vector<label> order(gasCells.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](label a, label b) { return gasKey[a] < gasKey[b]; }
-    );
     const scalar target = scalar(nParticles.size())/nDomains;
     label d = 0;
-    for (const label k : order)
+    for (const label k : sortedBy(gasKey))
     {
         while (d < nDomains - 1 && nCells[d] + 0.5 > target)
         {
