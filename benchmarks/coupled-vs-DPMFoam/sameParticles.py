@@ -31,7 +31,8 @@ def writeState(timeFolder, statePath):
     if len(positions) != len(velocities) or not positions:
         sys.exit(f"sameParticles.py: {timeFolder}: {len(positions)} positions, {len(velocities)} velocities")
     write_particles(statePath, [{"radius": 0.00125, "x": x, "y": y, "z": z, "vx": u, "vy": v, "vz": w}
-                                for (x, y, z), (u, v, w) in zip(positions, velocities)])
+                                for (x, y, z), (u, v, w) in zip(positions, velocities)],
+                    os.path.dirname(os.path.dirname(statePath)))
     print(f"sameParticles: {len(positions)} particles of DPMFoam at {os.path.basename(timeFolder)} s")
 
 

@@ -1,12 +1,15 @@
 #include "Simulation.H"
 #include "Decomposition.H"
+#include "Checksum.H"
 #include "InputError.H"
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_set>
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +20,15 @@ namespace dem
 namespace
 {
 
-const char* const stateHeader = "burdenFoamDemState 1";
+const char* const stateHeader = "burdenFoamDemState 2";
+
+// The fields of a particle line, in order (named in the file's header):
+// each wall slot is a wall index, followed, when it is >= 0, by the contact
+// normal and the tangential spring.
+const char* const particleColumns =
+    "id material sizeClass radius x y z vx vy vz wx wy wz fx fy fz tx ty tz"
+    " rtx rty rtz rollingLimit imageX imageY imageZ asleep quietSteps"
+    " 4*(wall [nx ny nz sx sy sz])";
 
 // Exact text form of a double, and its reader.
 std::string hex(double value)
@@ -228,19 +239,35 @@ MassLedger Simulation::ledger() const
 void Simulation::writeState(const std::string& fileName)
 {
     system_.checkpoint();
-    // Written beside and renamed into place, so a run stopped while writing
-    // leaves no truncated state: the file is whole or not there
-    const std::string partial = fileName + ".writing";
-    std::ofstream os(partial);
-    if (!os)
-    {
-        throw InputError(fileName, "", "cannot open " + partial + " for writing");
-    }
+    std::ostringstream os;
     const ParticleStore& p = system_.particles();
+    const Decomposition* d = system_.decomposition();
     os << stateHeader << '\n'
        << "time " << hex(system_.time()) << " steps " << system_.stepCount()
        << " nextId " << nextId_ << '\n'
        << "initial " << initialCount_ << ' ' << hex(initialMass_) << '\n'
+       << "part " << (d ? d->rank() : 0) << " of " << (d ? d->nRanks() : 1)
+       << '\n';
+    const MaterialTable& materials = system_.materials();
+    os << "materials " << materials.size() << '\n';
+    for (int m = 0; m < materials.size(); ++m)
+    {
+        const Material& mat = materials.material(m);
+        os << mat.name << " density " << hex(mat.density)
+           << " shearModulus " << hex(mat.shearModulus)
+           << " poissonRatio " << hex(mat.poissonRatio)
+           << " restitution " << hex(mat.restitution)
+           << " slidingFriction " << hex(mat.slidingFriction)
+           << " rollingFriction " << hex(mat.rollingFriction)
+           << " wall " << int(mat.wall) << '\n';
+    }
+    os << "sizeClasses " << sizeClasses_.size() << '\n';
+    for (const SizeClass& c : sizeClasses_)
+    {
+        os << c.name << " diameter " << hex(c.diameter) << " material "
+           << materials.material(c.material).name << '\n';
+    }
+    os << "columns " << particleColumns << '\n'
        << "particles " << p.nOwned() << '\n';
     // A processor writes the particles it owns and their contacts.
     std::unordered_set<Label> owned;
@@ -306,22 +333,85 @@ void Simulation::writeState(const std::string& fileName)
     {
         os << sink.name << ' ' << sink.count << ' ' << hex(sink.mass) << '\n';
     }
-    os.close();
-    if (!os || std::rename(partial.c_str(), fileName.c_str()) != 0)
+    const std::string body = os.str();
+    char checksum[40];
+    std::snprintf(checksum, sizeof(checksum), "checksum %08x\n", crc32(body));
+
+    // Written beside and renamed into place, so a run stopped while writing
+    // leaves no truncated state: the file is whole or not there
+    const std::string partial = fileName + ".writing";
+    std::ofstream file(partial, std::ios::binary);
+    file << body << checksum;
+    file.close();
+    if (!file || std::rename(partial.c_str(), fileName.c_str()) != 0)
     {
-        throw InputError(fileName, "", "write failed");
+        std::remove(partial.c_str());
+        throw std::runtime_error
+        (
+            "cannot write the DEM state " + fileName + " (" + partial
+          + " could not be written and renamed: folder not writable, or"
+            " disk full?)"
+        );
     }
 }
 
+namespace
+{
+
+// The text of a state file before its checksum line, checked against it.
+std::string verifiedStateText(const std::string& fileName)
+{
+    std::ifstream is(fileName, std::ios::binary);
+    if (!is)
+    {
+        throw InputError(fileName, "", "cannot open the DEM state file");
+    }
+    std::ostringstream buffer;
+    buffer << is.rdbuf();
+    std::string text = buffer.str();
+    if (text.compare(0, std::strlen(stateHeader), stateHeader) != 0)
+    {
+        throw InputError
+        (
+            fileName, "header",
+            "not a burdenFoam DEM state of version 2 (first line '"
+          + text.substr(0, std::min(text.find('\n'), std::size_t(40)))
+          + "'; states of version 1 must be written again by this version)"
+        );
+    }
+    const std::size_t last = text.rfind("\nchecksum ");
+    unsigned long stored = 0;
+    char* end = nullptr;
+    if (last != std::string::npos)
+    {
+        stored = std::strtoul(text.c_str() + last + 10, &end, 16);
+    }
+    if (last == std::string::npos || end == text.c_str() + last + 10)
+    {
+        throw InputError
+        (
+            fileName, "checksum",
+            "missing: the file is cut short or not written by burdenFoam"
+        );
+    }
+    text.resize(last + 1);
+    if (crc32(text) != stored)
+    {
+        throw InputError
+        (
+            fileName, "checksum",
+            "does not match the contents: the file was changed or damaged"
+            " after it was written"
+        );
+    }
+    return text;
+}
+
+} // namespace
+
 std::vector<Vec3> statePositions(const std::string& fileName)
 {
-    std::ifstream is(fileName);
-    std::string header;
-    std::getline(is, header);
-    if (!is || header != stateHeader)
-    {
-        throw InputError(fileName, "header", "not a burdenFoam DEM state (version 1)");
-    }
+    std::istringstream is(verifiedStateText(fileName));
     std::string line;
     while (std::getline(is, line) && line.compare(0, 10, "particles ") != 0)
     {}
@@ -370,6 +460,35 @@ void Simulation::read
     {
         readPart(fileNames[f], particlesOnly, f == 0, parts);
     }
+    // A decomposed run reads its own processor's part; everything else (a
+    // serial restart, a merge of the processors' files, an initial bed)
+    // must hold every part of the state.
+    const Decomposition* d = system_.decomposition();
+    const bool ownPart = d && parts.nParts == d->nRanks()
+        && fileNames.size() == 1 && parts.partRead[d->rank()];
+    if (!ownPart)
+    {
+        std::string missing;
+        for (int r = 0; r < parts.nParts; ++r)
+        {
+            if (!parts.partRead[r])
+            {
+                missing += (missing.empty() ? "" : " ") + std::to_string(r);
+            }
+        }
+        if (!missing.empty())
+        {
+            throw InputError
+            (
+                fileNames[0], "part",
+                "the state was written by " + std::to_string(parts.nParts)
+              + " processors, and the part of processor(s) " + missing
+              + " is missing (processorN/<time>/demState): every part is"
+                " needed, or run in parallel on " + std::to_string(parts.nParts)
+              + " processors"
+            );
+        }
+    }
     system_.setPairSprings(parts.springs);
     system_.setLoads
     (
@@ -377,6 +496,108 @@ void Simulation::read
     );
     system_.setTime(parts.time, parts.steps);
 }
+
+namespace
+{
+
+// The case's index of each material of a state, by name; refuses one the
+// case lacks or gives another density (the particles' masses would change
+// behind the ledger). Other properties may change on purpose (a restart
+// with another friction) and are used as the case gives them.
+std::vector<int> mapMaterials
+(
+    std::istream& is,
+    const MaterialTable& table,
+    const std::string& fileName
+)
+{
+    expectWord(is, "materials", fileName);
+    std::size_t n = 0;
+    is >> n;
+    std::vector<int> index(n, -1);
+    for (std::size_t k = 0; k < n && is; ++k)
+    {
+        std::string name, key;
+        is >> name >> key;
+        const double density = readHex(is);
+        std::string rest;
+        std::getline(is, rest);
+        const int m = table.index(name);
+        if (m < 0)
+        {
+            throw InputError
+            (
+                fileName, "materials",
+                "the state's material '" + name + "' is not among the"
+                " case's materials"
+            );
+        }
+        if (table.material(m).density != density)
+        {
+            std::ostringstream msg;
+            msg << "material '" << name << "' has density " << density
+                << " kg/m3 in the state and " << table.material(m).density
+                << " in the case: the particles' masses would change";
+            throw InputError(fileName, "materials", msg.str());
+        }
+        index[k] = m;
+    }
+    return index;
+}
+
+// The case's index of each size class of a state, by name and diameter
+// (a case without size classes, a library test, takes them as they are).
+std::vector<int> mapSizeClasses
+(
+    std::istream& is,
+    const std::vector<SizeClass>& classes,
+    const std::string& fileName
+)
+{
+    expectWord(is, "sizeClasses", fileName);
+    std::size_t n = 0;
+    is >> n;
+    std::vector<int> index(n, -1);
+    for (std::size_t k = 0; k < n && is; ++k)
+    {
+        std::string name, key, materialKey, material;
+        is >> name >> key;
+        const double diameter = readHex(is);
+        is >> materialKey >> material;
+        if (classes.empty())
+        {
+            index[k] = int(k);
+            continue;
+        }
+        for (std::size_t c = 0; c < classes.size(); ++c)
+        {
+            if (classes[c].name == name)
+            {
+                index[k] = int(c);
+            }
+        }
+        if (index[k] < 0)
+        {
+            throw InputError
+            (
+                fileName, "sizeClasses",
+                "the state's size class '" + name + "' is not among the"
+                " case's sizeClasses"
+            );
+        }
+        if (classes[index[k]].diameter != diameter)
+        {
+            std::ostringstream msg;
+            msg << "size class '" << name << "' has diameter " << diameter
+                << " m in the state and " << classes[index[k]].diameter
+                << " m in the case";
+            throw InputError(fileName, "sizeClasses", msg.str());
+        }
+    }
+    return index;
+}
+
+} // namespace
 
 void Simulation::readPart
 (
@@ -390,20 +611,9 @@ void Simulation::readPart
     std::vector<Vec3>& torque = parts.torque;
     std::vector<Vec3>& rollingTorque = parts.rollingTorque;
     std::vector<double>& rollingLimit = parts.rollingLimit;
-    std::ifstream is(fileName);
-    if (!is)
-    {
-        throw InputError(fileName, "", "cannot open the DEM state file");
-    }
+    std::istringstream is(verifiedStateText(fileName));
     std::string header;
     std::getline(is, header);
-    if (header != stateHeader)
-    {
-        throw InputError
-        (
-            fileName, "header", "not a burdenFoam DEM state (version 1)"
-        );
-    }
     expectWord(is, "time", fileName);
     const double partTime = readHex(is);
     long partSteps = 0;
@@ -434,6 +644,41 @@ void Simulation::readPart
         initialCount_ = initialCount;
         initialMass_ = initialMass;
     }
+    expectWord(is, "part", fileName);
+    int part = -1, nParts = 0;
+    is >> part;
+    expectWord(is, "of", fileName);
+    is >> nParts;
+    if (!is || nParts < 1 || part < 0 || part >= nParts
+     || (!first && nParts != parts.nParts))
+    {
+        throw InputError
+        (
+            fileName, "part", "malformed, or not of the same decomposition"
+            " as the other processors' files"
+        );
+    }
+    if (first)
+    {
+        parts.nParts = nParts;
+        parts.partRead.assign(nParts, 0);
+    }
+    if (parts.partRead[part])
+    {
+        throw InputError
+        (
+            fileName, "part", "processor " + std::to_string(part)
+          + "'s part is read twice"
+        );
+    }
+    parts.partRead[part] = 1;
+    const std::vector<int> materialOf =
+        mapMaterials(is, system_.materials(), fileName);
+    const std::vector<int> sizeClassOf =
+        mapSizeClasses(is, sizeClasses_, fileName);
+    expectWord(is, "columns", fileName);
+    std::string columns;
+    std::getline(is, columns);
 
     expectWord(is, "particles", fileName);
     std::size_t n = 0;
@@ -446,6 +691,14 @@ void Simulation::readPart
     std::vector<ImageShift> image(n);
     std::vector<int> asleep(n), quietSteps(n);
     std::vector<WallContactHistory> history(n);
+    auto refuse = [&](Label id, const std::string& what)
+    {
+        throw InputError
+        (
+            fileName, "particles",
+            "particle " + std::to_string(id) + " " + what
+        );
+    };
     for (std::size_t i = 0; i < n && is; ++i)
     {
         Label id;
@@ -464,23 +717,53 @@ void Simulation::readPart
         for (int s = 0; s < WallContactHistory::nSlots; ++s)
         {
             is >> history[i].wall[s];
+            if (history[i].wall[s] >= int(system_.walls().size()))
+            {
+                refuse(id, "touches wall " + std::to_string(history[i].wall[s])
+                  + ", but the case has " + std::to_string(system_.walls().size())
+                  + " walls");
+            }
             if (history[i].wall[s] >= 0)
             {
                 history[i].normal[s] = readVec(is);
                 history[i].tangentialOverlap[s] = readVec(is);
             }
         }
-        if (material < 0 || material >= system_.materials().size())
+        if (!is)
         {
-            throw InputError
-            (
-                fileName, "particles",
-                "particle " + std::to_string(id) + " has material index "
-              + std::to_string(material) + " not in [0, "
-              + std::to_string(system_.materials().size()) + ")"
-            );
+            break;
         }
-        system_.addParticle(id, x, v, w, radius, material, sizeClass);
+        if (material < 0 || material >= int(materialOf.size()))
+        {
+            refuse(id, "has material index " + std::to_string(material)
+              + " not in the state's " + std::to_string(materialOf.size())
+              + " materials");
+        }
+        // (A library run without size classes keeps its indices.)
+        const bool classesNamed = !sizeClassOf.empty() || !sizeClasses_.empty();
+        if (sizeClass < 0
+         || (classesNamed && sizeClass >= int(sizeClassOf.size())))
+        {
+            refuse(id, "has size class index " + std::to_string(sizeClass)
+              + " not in the state's " + std::to_string(sizeClassOf.size())
+              + " size classes");
+        }
+        if (!(radius > 0 && std::isfinite(radius)) || !x.allFinite()
+         || !v.allFinite() || !w.allFinite() || !force[base + i].allFinite()
+         || !torque[base + i].allFinite())
+        {
+            refuse(id, "has a radius, position, velocity, spin or load that"
+              " is not a finite number (radius must be > 0)");
+        }
+        if (!parts.ids.insert(id).second)
+        {
+            refuse(id, "appears twice");
+        }
+        system_.addParticle
+        (
+            id, x, v, w, radius, materialOf[material],
+            classesNamed ? sizeClassOf[sizeClass] : sizeClass
+        );
     }
     if (!is)
     {

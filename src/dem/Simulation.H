@@ -12,6 +12,7 @@
 
 #include <limits>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace dem
@@ -91,7 +92,14 @@ public:
 
     // Exact restart state (hexadecimal floating point): particles in their
     // storage order with their last forces, contact springs, inserters,
-    // sinks and ledger. Writing makes this instant a restart point
+    // sinks and ledger, after the tables it must be checked against (the
+    // materials with their properties, the size classes, which processor's
+    // part of how many) and a header naming the particle columns; the file
+    // ends with the CRC-32 of everything before it. Reading refuses a file
+    // whose checksum, count, ids or values do not hold, whose materials or
+    // size classes the case lacks or defines otherwise (density, diameter),
+    // and a merge that misses a processor's part; material and size-class
+    // indices are mapped by name, so a case may list them in another order. Writing makes this instant a restart point
     // (System::checkpoint), so a run continued after writing and a run
     // restarted from the file take bit-identical paths. The file appears
     // whole (written as fileName.writing, then renamed) or not at all.
@@ -99,6 +107,12 @@ public:
     // Decomposed, each processor writes the particles it owns; reading
     // several files (the processors' states of one time) merges them.
     void writeState(const std::string& fileName);
+    // The case's size classes, written into and checked against states.
+    void setSizeClasses(std::vector<SizeClass> classes)
+    {
+        sizeClasses_ = std::move(classes);
+    }
+    const std::vector<SizeClass>& sizeClasses() const { return sizeClasses_; }
     void readState(const std::vector<std::string>& fileNames);
 
     // Reads only the particles and their contacts of state files (a bed
@@ -117,6 +131,7 @@ private:
     System system_;
     std::vector<Inserter> inserters_;
     std::vector<Sink> sinks_;
+    std::vector<SizeClass> sizeClasses_;
     Vec3 domainLower_;
     Vec3 domainUpper_;
     Label nextId_ = 0;
@@ -135,6 +150,9 @@ private:
         std::vector<double> rollingLimit;
         double time = 0;
         long steps = 0;
+        std::unordered_set<Label> ids;
+        int nParts = 0;                 // of the state as written
+        std::vector<char> partRead;     // by processor
     };
     // Reads one file of a state into parts (the particles into the
     // system); the first file gives the time, inserters and ledger start.

@@ -622,6 +622,7 @@ void demCase::read()
             toVec3(domain.get<vector>("upper"))
         )
     );
+    simulation_->setSizeClasses(sizeClasses_);
     writeVtk_ = dict.lookupOrDefault<bool>("writeVtk", true);
     readDecomposition();
 }
