@@ -75,12 +75,18 @@ double cachedDampingBeta(double restitution)
 
 void Material::validate(const std::string& file) const
 {
+    // Every value finite; the density within that of solids (a density of
+    // 1e-30 would give a step of 1e-22 s).
     const std::string prefix = "materials." + name + ".";
-    requireRange(density > 0, file, prefix + "density", density, "(0, inf)");
     requireRange
     (
-        shearModulus > 0, file, prefix + "shearModulus", shearModulus,
-        "(0, inf)"
+        density >= 1 && density <= 1e5, file, prefix + "density", density,
+        "[1, 1e5] kg/m3"
+    );
+    requireRange
+    (
+        shearModulus > 0 && std::isfinite(shearModulus), file,
+        prefix + "shearModulus", shearModulus, "(0, inf) Pa"
     );
     requireRange
     (
@@ -94,13 +100,13 @@ void Material::validate(const std::string& file) const
     );
     requireRange
     (
-        slidingFriction >= 0, file, prefix + "slidingFriction",
-        slidingFriction, "[0, inf)"
+        slidingFriction >= 0 && std::isfinite(slidingFriction), file,
+        prefix + "slidingFriction", slidingFriction, "[0, inf)"
     );
     requireRange
     (
-        rollingFriction >= 0, file, prefix + "rollingFriction",
-        rollingFriction, "[0, inf)"
+        rollingFriction >= 0 && std::isfinite(rollingFriction), file,
+        prefix + "rollingFriction", rollingFriction, "[0, inf)"
     );
 }
 

@@ -30,5 +30,8 @@ double hertzContactTime
 constexpr double defaultRayleighFraction = 0.2;
 constexpr double maxRayleighFraction = 0.4;
 constexpr double minStepsPerContact = 5;
+// A given step below this fraction of the limit is refused as a typo (a
+// second would take over 1e10 steps).
+constexpr double minStepFraction = 1e-6;
 
 } // namespace dem

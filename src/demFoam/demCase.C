@@ -1,10 +1,12 @@
 #include "demCase.H"
 
 #include "InputError.H"
+#include "entryChecks.H"
 #include "TimeStep.H"
 #include "VtkWriter.H"
 
 #include "OSspecific.H"
+#include "sigFpe.H"
 
 #include <cmath>
 #include <sstream>
@@ -20,36 +22,9 @@ dem::Vec3 toVec3(const vector& v)
     return dem::Vec3(v.x(), v.y(), v.z());
 }
 
-// A scalar entry within [low, high] (open ends where the flags say so).
-scalar getInRange
-(
-    const dictionary& dict,
-    const word& key,
-    scalar low,
-    scalar high,
-    const char* range
-)
+vector toVector(const dem::Vec3& v)
 {
-    const scalar value = dict.get<scalar>(key);
-    if (!(value >= low && value <= high))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' = " << value << " is outside "
-            << range << exit(FatalIOError);
-    }
-    return value;
-}
-
-scalar positive(const dictionary& dict, const word& key)
-{
-    const scalar value = dict.get<scalar>(key);
-    if (!(value > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' = " << value << " must be > 0"
-            << exit(FatalIOError);
-    }
-    return value;
+    return vector(v.x(), v.y(), v.z());
 }
 
 // Runs f; a dem::InputError from it becomes a FatalIOError on dict.
@@ -69,23 +44,33 @@ auto checked(const dictionary& dict, F f) -> decltype(f())
 
 dem::Material readMaterial(const word& name, const dictionary& d)
 {
+    checkKeywords
+    (
+        d,
+        {
+            "wall", "density", "poissonRatio", "shearModulus",
+            "youngsModulus", "restitution", "slidingFriction",
+            "rollingFriction"
+        }
+    );
     dem::Material m;
     m.name = name;
     m.wall = d.lookupOrDefault<bool>("wall", false);
-    m.density = d.get<scalar>("density");
-    m.poissonRatio = d.get<scalar>("poissonRatio");
+    m.density = finiteScalar(d, "density");
+    m.poissonRatio = finiteScalar(d, "poissonRatio");
     if (d.found("shearModulus"))
     {
-        m.shearModulus = d.get<scalar>("shearModulus");
+        m.shearModulus = finiteScalar(d, "shearModulus");
     }
     else
     {
-        m.shearModulus =
-            d.get<scalar>("youngsModulus")/(2*(1 + m.poissonRatio));
+        // (checked as given: a negative E is named as E, not as G)
+        const scalar youngs = positiveScalar(d, "youngsModulus");
+        m.shearModulus = youngs/(2*(1 + m.poissonRatio));
     }
-    m.restitution = d.get<scalar>("restitution");
-    m.slidingFriction = d.get<scalar>("slidingFriction");
-    m.rollingFriction = d.get<scalar>("rollingFriction");
+    m.restitution = finiteScalar(d, "restitution");
+    m.slidingFriction = finiteScalar(d, "slidingFriction");
+    m.rollingFriction = finiteScalar(d, "rollingFriction");
     // Validation names the entry of this file (range errors).
     checked(d, [&]() { m.validate(d.name()); return 0; });
     return m;
@@ -97,9 +82,10 @@ dem::InsertionRegion readRegion(const dictionary& d)
     const word type = d.get<word>("type");
     if (type == "box")
     {
+        checkKeywords(d, {"type", "lower", "upper"});
         r.shape = dem::InsertionRegion::Shape::box;
-        r.lower = toVec3(d.get<vector>("lower"));
-        r.upper = toVec3(d.get<vector>("upper"));
+        r.lower = toVec3(finiteVector(d, "lower"));
+        r.upper = toVec3(finiteVector(d, "upper"));
         if ((r.upper - r.lower).minCoeff() <= 0)
         {
             FatalIOErrorInFunction(d)
@@ -109,11 +95,12 @@ dem::InsertionRegion readRegion(const dictionary& d)
     }
     else if (type == "cylinder")
     {
+        checkKeywords(d, {"type", "base", "axis", "radius", "length"});
         r.shape = dem::InsertionRegion::Shape::cylinder;
-        r.base = toVec3(d.get<vector>("base"));
-        r.axis = toVec3(d.get<vector>("axis")).normalized();
-        r.radius = positive(d, "radius");
-        r.length = positive(d, "length");
+        r.base = toVec3(finiteVector(d, "base"));
+        r.axis = toVec3(unitDirection(d, "axis"));
+        r.radius = positiveScalar(d, "radius");
+        r.length = positiveScalar(d, "length");
     }
     else
     {
@@ -124,13 +111,107 @@ dem::InsertionRegion readRegion(const dictionary& d)
     return r;
 }
 
-} // namespace
+// An inserter of demProperties insertion; its region must lie in the
+// domain, and its speed within maxImpactSpeed (the step is chosen for it).
+dem::Inserter readInserter
+(
+    const word& name,
+    const dictionary& d,
+    const std::vector<dem::SizeClass>& classes,
+    double maxImpactSpeed,
+    const dem::Vec3& domainLower,
+    const dem::Vec3& domainUpper
+)
+{
+    checkKeywords
+    (
+        d,
+        {
+            "region", "massFlowRate", "startTime", "endTime", "velocity",
+            "seed", "interval"
+        }
+    );
+    const dem::InsertionRegion region = readRegion(d.subDict("region"));
+    dem::Vec3 lower, upper;
+    region.bounds(lower, upper);
+    if ((lower.array() < domainLower.array()).any()
+     || (upper.array() > domainUpper.array()).any())
+    {
+        FatalIOErrorInFunction(d.subDict("region"))
+            << "the insertion region (" << toVector(lower) << ") .. ("
+            << toVector(upper) << ") is not inside the domain box ("
+            << toVector(domainLower) << ") .. (" << toVector(domainUpper)
+            << "): its particles would leave the domain at once"
+            << exit(FatalIOError);
+    }
+    const vector velocity = finiteVector(d, "velocity");
+    if (mag(velocity) > maxImpactSpeed)
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'velocity' = " << velocity << " (" << mag(velocity)
+            << " m/s) exceeds maxImpactSpeed " << maxImpactSpeed
+            << " m/s, for which the time step is chosen: raise"
+            << " maxImpactSpeed, or insert slower" << exit(FatalIOError);
+    }
+    const scalar startTime =
+        d.found("startTime") ? finiteScalar(d, "startTime") : 0;
+    const scalar endTime =
+        d.found("endTime") ? finiteScalar(d, "endTime") : GREAT;
+    if (!(endTime > startTime))
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'endTime' = " << endTime << " must exceed 'startTime' = "
+            << startTime << exit(FatalIOError);
+    }
+    const label seed = d.lookupOrDefault<label>("seed", 1);
+    if (seed < 0)
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'seed' = " << seed << " must be >= 0" << exit(FatalIOError);
+    }
+    const scalar interval = d.found("interval")
+      ? scalarInRange(d, "interval", 0, GREAT, "[0, inf) s") : 0;
+    return dem::Inserter
+    (
+        name, region, classes, positiveScalar(d, "massFlowRate"), startTime,
+        endTime, toVec3(velocity), std::uint64_t(seed), interval
+    );
+}
 
 
-demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
-:
-    runTime_(runTime),
-    properties_
+// An STL's vertices far outside the domain are most likely in millimetres
+// (CAD's unit) where the case is in metres.
+void checkStlScale
+(
+    const dem::TriangleMeshWall& mesh,
+    const dictionary& d,
+    const fileName& file,
+    const dem::Vec3& domainLower,
+    const dem::Vec3& domainUpper
+)
+{
+    const dem::Vec3 size = domainUpper - domainLower;
+    const dem::Vec3 below = domainLower - mesh.boundingBoxMin();
+    const dem::Vec3 above = mesh.boundingBoxMax() - domainUpper;
+    if (below.maxCoeff() > 10*size.maxCoeff() || above.maxCoeff() > 10*size.maxCoeff())
+    {
+        FatalIOErrorInFunction(d)
+            << "entry 'file': " << file << " spans ("
+            << toVector(mesh.boundingBoxMin()) << ") .. ("
+            << toVector(mesh.boundingBoxMax()) << "), more than ten times"
+            << " the domain's size outside the domain box: is it in"
+            << " millimetres? The case is in metres (surfaceTransformPoints"
+            << " -scale 0.001 converts an STL)" << exit(FatalIOError);
+    }
+}
+
+// constant/demProperties, parsed with the floating-point trap off: an entry
+// that evaluates to inf or nan (1e400, #eval{ sqrt(-1.0) }) then reaches
+// the entry checks, which name it, instead of ending the parse in a trap.
+IOdictionary readProperties(const Time& runTime)
+{
+    sigFpe::ignore untrapped;
+    return IOdictionary
     (
         IOobject
         (
@@ -140,7 +221,16 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
             IOobject::MUST_READ,
             IOobject::NO_WRITE
         )
-    ),
+    );
+}
+
+} // namespace
+
+
+demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
+:
+    runTime_(runTime),
+    properties_(readProperties(runTime)),
     writeVtk_(true),
     rayleighTime_(0),
     contactTime_(0),
@@ -205,6 +295,7 @@ void demCase::readDecomposition()
     const dictionary empty;
     const dictionary& d = properties_.found("decomposition")
       ? properties_.subDict("decomposition") : empty;
+    checkKeywords(d, {"method", "balanceInterval", "sleepingWeight"});
     const word method =
         d.lookupOrDefault<word>("method", sector ? "balancedWedges" : "cells");
     if (method == "cells")
@@ -235,7 +326,7 @@ void demCase::readDecomposition()
     if (d.found("sleepingWeight"))
     {
         balance.sleepingWeight =
-            getInRange(d, "sleepingWeight", 0, 1, "[0, 1]");
+            scalarInRange(d, "sleepingWeight", 0, 1, "[0, 1]");
     }
     wedgeBalance_ = balance;
 }
@@ -244,6 +335,30 @@ void demCase::readDecomposition()
 void demCase::read()
 {
     const dictionary& dict = properties_;
+    checkKeywords
+    (
+        dict,
+        {
+            "gravity", "timeStep", "maxImpactSpeed", "skin", "materials",
+            "interactions", "sizeClasses", "walls", "periodic", "insertion",
+            "sleep", "sinks", "domain", "writeVtk", "reachHorizonSteps",
+            "decomposition", "initialState"
+        },
+        true
+    );
+
+    // Domain: a particle whose centre leaves it other than through a sink
+    // stops the run.
+    const dictionary& domain = dict.subDict("domain");
+    checkKeywords(domain, {"lower", "upper"});
+    const dem::Vec3 domainLower = toVec3(finiteVector(domain, "lower"));
+    const dem::Vec3 domainUpper = toVec3(finiteVector(domain, "upper"));
+    if ((domainUpper - domainLower).minCoeff() <= 0)
+    {
+        FatalIOErrorInFunction(domain)
+            << "entry 'upper' must exceed 'lower' in every component"
+            << " (the domain box is empty or inverted)" << exit(FatalIOError);
+    }
 
     // Materials
     std::vector<dem::Material> materials;
@@ -261,6 +376,11 @@ void demCase::read()
         for (const entry& e : dict.subDict("interactions"))
         {
             const dictionary& d = e.dict();
+            checkKeywords
+            (
+                d,
+                {"materials", "restitution", "slidingFriction", "rollingFriction"}
+            );
             const wordList pair = d.get<wordList>("materials");
             if (pair.size() != 2)
             {
@@ -271,11 +391,11 @@ void demCase::read()
             dem::InteractionOverride o;
             o.materialA = pair[0];
             o.materialB = pair[1];
-            o.restitution = d.lookupOrDefault<scalar>("restitution", -1);
+            o.restitution = d.found("restitution") ? finiteScalar(d, "restitution") : -1;
             o.slidingFriction =
-                d.lookupOrDefault<scalar>("slidingFriction", -1);
+                d.found("slidingFriction") ? finiteScalar(d, "slidingFriction") : -1;
             o.rollingFriction =
-                d.lookupOrDefault<scalar>("rollingFriction", -1);
+                d.found("rollingFriction") ? finiteScalar(d, "rollingFriction") : -1;
             overrides.push_back(o);
         }
     }
@@ -306,10 +426,11 @@ void demCase::read()
     for (const entry& e : dict.subDict("sizeClasses"))
     {
         const dictionary& d = e.dict();
+        checkKeywords(d, {"diameter", "massFraction", "material"});
         dem::SizeClass c;
         c.name = e.keyword();
-        c.diameter = positive(d, "diameter");
-        c.massFraction = getInRange(d, "massFraction", 0, 1, "[0, 1]");
+        c.diameter = positiveScalar(d, "diameter");
+        c.massFraction = scalarInRange(d, "massFraction", 0, 1, "[0, 1]");
         c.material = materialIndex(d);
         if (table.material(c.material).wall)
         {
@@ -339,34 +460,57 @@ void demCase::read()
             const int material = materialIndex(d);
             if (type == "plane")
             {
+                checkKeywords(d, {"type", "point", "normal", "material"});
                 walls.addPlane
                 (
                     {
-                        toVec3(d.get<vector>("point")),
-                        toVec3(d.get<vector>("normal")).normalized()
+                        toVec3(finiteVector(d, "point")),
+                        toVec3(unitDirection(d, "normal"))
                     },
                     material, e.keyword()
                 );
             }
             else if (type == "cylinder" || type == "cone")
             {
+                if (type == "cylinder")
+                {
+                    checkKeywords
+                    (
+                        d,
+                        {
+                            "type", "origin", "axis", "radius", "extent",
+                            "inside", "material"
+                        }
+                    );
+                }
+                else
+                {
+                    checkKeywords
+                    (
+                        d,
+                        {
+                            "type", "apex", "axis", "halfAngle", "extent",
+                            "inside", "material"
+                        }
+                    );
+                }
                 const vector2D extent = d.get<vector2D>("extent");
-                if (extent.y() <= extent.x())
+                if (!(std::isfinite(extent.x()) && std::isfinite(extent.y())
+                   && extent.y() > extent.x()))
                 {
                     FatalIOErrorInFunction(d)
                         << "entry 'extent' (sMin sMax) needs sMax > sMin"
                         << exit(FatalIOError);
                 }
-                const dem::Vec3 axis =
-                    toVec3(d.get<vector>("axis")).normalized();
+                const dem::Vec3 axis = toVec3(unitDirection(d, "axis"));
                 const bool inside = d.get<bool>("inside");
                 if (type == "cylinder")
                 {
                     walls.addCylinder
                     (
                         {
-                            toVec3(d.get<vector>("origin")), axis,
-                            positive(d, "radius"), extent.x(), extent.y(),
+                            toVec3(finiteVector(d, "origin")), axis,
+                            positiveScalar(d, "radius"), extent.x(), extent.y(),
                             inside
                         },
                         material, e.keyword()
@@ -375,11 +519,11 @@ void demCase::read()
                 else
                 {
                     const scalar halfAngle =
-                        getInRange(d, "halfAngle", 0.1, 89.9, "[0.1, 89.9] deg");
+                        scalarInRange(d, "halfAngle", 0.1, 89.9, "[0.1, 89.9] deg");
                     walls.addCone
                     (
                         {
-                            toVec3(d.get<vector>("apex")), axis,
+                            toVec3(finiteVector(d, "apex")), axis,
                             halfAngle*M_PI/180, extent.x(), extent.y(),
                             inside
                         },
@@ -389,6 +533,7 @@ void demCase::read()
             }
             else if (type == "stl")
             {
+                checkKeywords(d, {"type", "file", "material"});
                 fileName file = d.get<fileName>("file");
                 file.expand();
                 if (!file.isAbsolute())
@@ -400,6 +545,7 @@ void demCase::read()
                     d,
                     [&]() { return dem::TriangleMeshWall::readStl(file); }
                 );
+                checkStlScale(mesh, d, file, domainLower, domainUpper);
                 walls.addMesh(std::move(mesh), maxRadius, material, e.keyword());
             }
             else
@@ -420,8 +566,12 @@ void demCase::read()
         const word type = d.get<word>("type");
         if (type == "rotational")
         {
+            checkKeywords
+            (
+                d, {"type", "origin", "axis", "zeroDirection", "sectors"}
+            );
             // A scalar entry, so that #eval{ 360/$sectorAngle } works.
-            const scalar sectorsValue = d.get<scalar>("sectors");
+            const scalar sectorsValue = finiteScalar(d, "sectors");
             const label sectors = label(std::round(sectorsValue));
             if (sectors < 2 || std::abs(sectorsValue - sectors) > 1e-9)
             {
@@ -433,14 +583,15 @@ void demCase::read()
             }
             periodic = dem::PeriodicBoundary::rotational
             (
-                toVec3(d.get<vector>("origin")),
-                toVec3(d.get<vector>("axis")),
-                toVec3(d.get<vector>("zeroDirection")),
+                toVec3(finiteVector(d, "origin")),
+                toVec3(unitDirection(d, "axis")),
+                toVec3(unitDirection(d, "zeroDirection")),
                 int(sectors)
             );
         }
         else if (type == "translational")
         {
+            checkKeywords(d, {"type", "lower", "upper", "periodic"});
             const List<bool> flags = d.get<List<bool>>("periodic");
             if (flags.size() != 3)
             {
@@ -450,7 +601,8 @@ void demCase::read()
             }
             periodic = dem::PeriodicBoundary::translational
             (
-                toVec3(d.get<vector>("lower")), toVec3(d.get<vector>("upper")),
+                toVec3(finiteVector(d, "lower")),
+                toVec3(finiteVector(d, "upper")),
                 {{flags[0], flags[1], flags[2]}}
             );
         }
@@ -478,7 +630,7 @@ void demCase::read()
     const dem::Material& smallMaterial =
         table.material(sizeClasses_[smallestClass].material);
     rayleighTime_ = dem::rayleighTime(smallMaterial, 0.5*smallest);
-    impactSpeed_ = positive(dict, "maxImpactSpeed");
+    impactSpeed_ = positiveScalar(dict, "maxImpactSpeed");
     {
         // Shortest contact: the smallest particle against the stiffest
         // partner (any material, walls included).
@@ -518,8 +670,17 @@ void demCase::read()
         const token first(is);
         if (!(first.isWord() && first.wordToken() == "auto"))
         {
-            dt = positive(dict, "timeStep");
+            dt = positiveScalar(dict, "timeStep");
         }
+    }
+    // (a step a million times below the limit is a typo: a second of
+    // simulated time would take over 1e10 steps)
+    if (dt < dem::minStepFraction*dtLimit)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'timeStep' = " << dt << " s is below the allowed range ["
+            << dem::minStepFraction*dtLimit << ", " << dtLimit << "] s (1e-6 of"
+            << " the stable limit, and the limit)" << exit(FatalIOError);
     }
     if (dt > dtLimit)
     {
@@ -533,15 +694,23 @@ void demCase::read()
     }
     // A whole number of DEM steps per caller step.
     const double outer = runTime_.deltaTValue();
+    if (!(outer > 0 && std::isfinite(outer)))
+    {
+        FatalIOErrorInFunction(runTime_.controlDict())
+            << "entry 'deltaT' = " << outer << " must be a finite number > 0"
+            << exit(FatalIOError);
+    }
     const double nSub = std::ceil(outer/dt - 1e-9);
     dt = outer/nSub;
 
-    const double skin = dict.lookupOrDefault<scalar>("skin", 0.5*0.5*smallest);
+    const double skin = dict.found("skin")
+      ? scalarInRange(dict, "skin", 0, 10*smallest, "[0, 10 x the smallest diameter]")
+      : 0.5*0.5*smallest;
 
     dem::System system
     (
         std::move(table), std::move(walls), std::move(periodic),
-        toVec3(dict.get<vector>("gravity")), dt, skin
+        toVec3(finiteVector(dict, "gravity")), dt, skin
     );
 
     // Fast particles' neighbour reach (System.H, neighbour list)
@@ -562,12 +731,18 @@ void demCase::read()
     if (dict.found("sleep"))
     {
         const dictionary& d = dict.subDict("sleep");
+        checkKeywords(d, {"enabled", "speed", "steps", "wakeSpeed"});
         dem::SleepSettings sleep;
         sleep.enabled = d.get<bool>("enabled");
-        sleep.speed = d.lookupOrDefault<scalar>("speed", sleep.speed);
+        if (d.found("speed"))
+        {
+            sleep.speed = finiteScalar(d, "speed");
+        }
         sleep.steps = d.lookupOrDefault<label>("steps", sleep.steps);
-        sleep.wakeSpeed =
-            d.lookupOrDefault<scalar>("wakeSpeed", sleep.wakeSpeed);
+        if (d.found("wakeSpeed"))
+        {
+            sleep.wakeSpeed = finiteScalar(d, "wakeSpeed");
+        }
         if (!(sleep.speed > 0 && sleep.wakeSpeed >= sleep.speed && sleep.steps > 0))
         {
             FatalIOErrorInFunction(d)
@@ -584,42 +759,46 @@ void demCase::read()
         for (const entry& e : dict.subDict("insertion"))
         {
             const dictionary& d = e.dict();
-            inserters.emplace_back
+            inserters.push_back
             (
-                e.keyword(), readRegion(d.subDict("region")), sizeClasses_,
-                positive(d, "massFlowRate"),
-                d.lookupOrDefault<scalar>("startTime", 0),
-                d.lookupOrDefault<scalar>("endTime", GREAT),
-                toVec3(d.get<vector>("velocity")),
-                std::uint64_t(d.lookupOrDefault<label>("seed", 1)),
-                d.lookupOrDefault<scalar>("interval", 0)
+                readInserter
+                (
+                    e.keyword(), d, sizeClasses_, impactSpeed_, domainLower,
+                    domainUpper
+                )
             );
         }
     }
 
-    // Sinks and domain
+    // Sinks
     std::vector<dem::Sink> sinks;
     if (dict.found("sinks"))
     {
         for (const entry& e : dict.subDict("sinks"))
         {
             const dictionary& d = e.dict();
+            checkKeywords(d, {"lower", "upper", "startTime"});
             dem::Sink s;
             s.name = e.keyword();
-            s.lower = toVec3(d.get<vector>("lower"));
-            s.upper = toVec3(d.get<vector>("upper"));
-            s.startTime = d.lookupOrDefault<scalar>("startTime", 0);
+            s.lower = toVec3(finiteVector(d, "lower"));
+            s.upper = toVec3(finiteVector(d, "upper"));
+            if ((s.upper - s.lower).minCoeff() < 0)
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry 'upper' must not be below 'lower' in any"
+                    << " component" << exit(FatalIOError);
+            }
+            s.startTime =
+                d.found("startTime") ? finiteScalar(d, "startTime") : 0;
             sinks.push_back(s);
         }
     }
-    const dictionary& domain = dict.subDict("domain");
     simulation_.reset
     (
         new dem::Simulation
         (
             std::move(system), std::move(inserters), std::move(sinks),
-            toVec3(domain.get<vector>("lower")),
-            toVec3(domain.get<vector>("upper"))
+            domainLower, domainUpper
         )
     );
     simulation_->setSizeClasses(sizeClasses_);

@@ -27,6 +27,7 @@ Description
 #include "argList.H"
 #include "Time.H"
 
+#include "caseGuards.H"
 #include "demCase.H"
 
 using namespace Foam;
@@ -44,6 +45,7 @@ int main(int argc, char *argv[])
         " <time>/demState (with particles.vtp and the cloud), and stop"
     );
     #include "setRootCase.H"
+    caseGuards::beforeTime(args);
     #include "createTime.H"
 
     if (args.found("reconstruct"))

@@ -114,6 +114,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
 
+#include "caseGuards.H"
 #include "demCase.H"
 #include "particleFluidCoupling.H"
 #include "seriesPressureGradient.H"
@@ -179,6 +180,7 @@ int main(int argc, char *argv[])
         "Coupled CFD-DEM (VANS gas + in-tree DEM) of a burdenFoam case"
     );
     #include "setRootCase.H"
+    caseGuards::beforeTime(args);
     #include "createTime.H"
 
     IOdictionary couplingProperties
