@@ -432,6 +432,47 @@ std::vector<Vec3> statePositions(const std::string& fileName)
     return x;
 }
 
+ParticleStore stateParticles(const std::string& fileName)
+{
+    std::istringstream is(verifiedStateText(fileName));
+    std::string line;
+    while (std::getline(is, line) && line.compare(0, 10, "materials ") != 0)
+    {}
+    std::vector<double> density(std::stoul(line.substr(10)));
+    for (double& rho : density)
+    {
+        std::string name, key;
+        is >> name >> key;
+        rho = readHex(is);
+        std::getline(is, line);
+    }
+    while (std::getline(is, line) && line.compare(0, 10, "particles ") != 0)
+    {}
+    const std::size_t n = std::stoul(line.substr(10));
+    ParticleStore p;
+    for (std::size_t i = 0; i < n && is; ++i)
+    {
+        Label id;
+        int material, sizeClass;
+        is >> id >> material >> sizeClass;
+        const double radius = readHex(is);
+        const Vec3 x = readVec(is);
+        const Vec3 v = readVec(is);
+        const Vec3 w = readVec(is);
+        std::getline(is, line);
+        if (material < 0 || material >= int(density.size()))
+        {
+            throw InputError(fileName, "particles", "material index out of range");
+        }
+        p.addLocal(id, x, v, w, radius, density[material], material, sizeClass);
+    }
+    if (!is)
+    {
+        throw InputError(fileName, "particles", "truncated or malformed");
+    }
+    return p;
+}
+
 void Simulation::readState(const std::vector<std::string>& fileNames)
 {
     read(fileNames, false);

@@ -61,6 +61,9 @@ struct MassLedger
 
 // The particle positions of a state file (Simulation::writeState).
 std::vector<Vec3> statePositions(const std::string& fileName);
+// Its particles (id, size, material, class, position, velocity, spin), for
+// output written again from a state.
+ParticleStore stateParticles(const std::string& fileName);
 
 class Simulation
 {

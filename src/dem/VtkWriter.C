@@ -1,5 +1,7 @@
 #include "VtkWriter.H"
-#include "InputError.H"
+
+#include <cstdio>
+#include <stdexcept>
 
 #include <fstream>
 #include <iomanip>
@@ -37,15 +39,40 @@ void vec(std::ostream& os, const Vec3& v)
     os << v.x() << ' ' << v.y() << ' ' << v.z();
 }
 
+// Written beside and renamed into place, so that a file under its own name
+// is always whole (a full disk or a stop mid-write leaves none).
+void replaceWith(const std::string& partial, const std::string& fileName, bool ok)
+{
+    if (!ok || std::rename(partial.c_str(), fileName.c_str()) != 0)
+    {
+        std::remove(partial.c_str());
+        throw std::runtime_error
+        (
+            "cannot write " + fileName + " (folder not writable, or disk full?)"
+        );
+    }
+}
+
 } // namespace
+
+bool completeVtkFile(const std::string& fileName)
+{
+    std::ifstream is(fileName, std::ios::binary | std::ios::ate);
+    const std::string closing = "</VTKFile>\n";
+    if (!is || is.tellg() < std::streamoff(closing.size()))
+    {
+        return false;
+    }
+    is.seekg(-std::streamoff(closing.size()), std::ios::end);
+    std::string tail(closing.size(), ' ');
+    is.read(&tail[0], tail.size());
+    return is && tail == closing;
+}
 
 void writeParticlesVtp(const std::string& fileName, const ParticleStore& p)
 {
-    std::ofstream os(fileName);
-    if (!os)
-    {
-        throw InputError(fileName, "", "cannot open for writing");
-    }
+    const std::string partial = fileName + ".writing";
+    std::ofstream os(partial);
     const std::size_t n = p.nLocal;
     os << std::setprecision(9)
        << "<?xml version=\"1.0\"?>\n"
@@ -75,10 +102,8 @@ void writeParticlesVtp(const std::string& fileName, const ParticleStore& p)
     dataArray(os, "Int32", "material", 1, n,
         [&](std::ostream& o, std::size_t i) { o << p.material[i]; });
     os << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-    if (!os)
-    {
-        throw InputError(fileName, "", "write failed");
-    }
+    os.close();
+    replaceWith(partial, fileName, bool(os));
 }
 
 void writePvd
@@ -87,11 +112,8 @@ void writePvd
     const std::vector<std::pair<double, std::string>>& entries
 )
 {
-    std::ofstream os(fileName);
-    if (!os)
-    {
-        throw InputError(fileName, "", "cannot open for writing");
-    }
+    const std::string partial = fileName + ".writing";
+    std::ofstream os(partial);
     os << std::setprecision(12)
        << "<?xml version=\"1.0\"?>\n"
        << "<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
@@ -101,6 +123,8 @@ void writePvd
            << "\"/>\n";
     }
     os << "</Collection>\n</VTKFile>\n";
+    os.close();
+    replaceWith(partial, fileName, bool(os));
 }
 
 } // namespace dem

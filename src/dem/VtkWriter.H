@@ -13,7 +13,13 @@
 namespace dem
 {
 
+// Both write beside the file and rename it into place, so a file under its
+// own name is always whole; a failed write throws std::runtime_error.
 void writeParticlesVtp(const std::string& fileName, const ParticleStore& p);
+
+// Whether a VTK XML file ends as a whole one does (a file cut short by a
+// full disk or a stop does not).
+bool completeVtkFile(const std::string& fileName);
 
 // (time, file relative to the .pvd) pairs, in time order.
 void writePvd

@@ -6,6 +6,8 @@
 #include "VtkWriter.H"
 
 #include "OSspecific.H"
+#include "cyclicPolyPatch.H"
+#include "unitConversion.H"
 #include "sigFpe.H"
 
 #include <cmath>
@@ -224,6 +226,48 @@ IOdictionary readProperties(const Time& runTime)
     );
 }
 
+// The DEM's sector must be the gas mesh's: a cyclic patch pair that turns by
+// another angle than the periodic entry's sectors would put the particles'
+// images elsewhere than the gas's.
+void checkSectorAngle
+(
+    const polyMesh& mesh,
+    const dem::PeriodicBoundary& periodic,
+    const dictionary& dict
+)
+{
+    scalar meshAngle = -1;
+    word patchName;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        const cyclicPolyPatch* cyclic = isA<cyclicPolyPatch>(patch);
+        if (cyclic && !cyclic->parallel() && cyclic->forwardT().size())
+        {
+            const tensor& T = cyclic->forwardT()[0];
+            meshAngle = std::acos(max(-1.0, min(1.0, 0.5*(tr(T) - 1))));
+            patchName = patch.name();
+        }
+    }
+    reduce(meshAngle, maxOp<scalar>());
+    if (meshAngle < 0)
+    {
+        return;         // no rotational cyclic patch (on any processor)
+    }
+    const bool sector =
+        periodic.kind() == dem::PeriodicBoundary::Kind::rotational;
+    if (!sector || std::abs(periodic.sectorAngle() - meshAngle) > 1e-6)
+    {
+        FatalIOErrorInFunction(dict)
+            << "the mesh's cyclic patches (" << patchName << ") turn by "
+            << radToDeg(meshAngle) << " deg, but entry 'periodic' gives "
+            << (sector ? radToDeg(periodic.sectorAngle()) : 0)
+            << " deg: the DEM's sector must be the mesh's (periodic"
+            << " { type rotational; sectors "
+            << std::round(2*constant::mathematical::pi/meshAngle)
+            << "; })" << exit(FatalIOError);
+    }
+}
+
 } // namespace
 
 
@@ -256,6 +300,10 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
         partition_.reset(new meshPartition(*mesh));
     }
     read();
+    if (mesh)
+    {
+        checkSectorAngle(*mesh, simulation_->system().periodic(), properties_);
+    }
     if (Pstream::parRun())
     {
         if (!coupled && wedgeBalance_)
@@ -944,12 +992,24 @@ void demCase::evolveTo(double t)
 void demCase::write() const
 {
     const fileName dir = runTime_.timePath();
-    mkDir(dir);
-    simulation_->writeState(dir/"demState");
-    if (writeVtk_)
+    try
     {
-        dem::writeParticlesVtp(dir/"particles.vtp", simulation_->system().particles());
-        updatePvd();
+        mkDir(dir);
+        simulation_->writeState(dir/"demState");
+        if (writeVtk_)
+        {
+            dem::writeParticlesVtp
+            (
+                dir/"particles.vtp", simulation_->system().particles()
+            );
+            updatePvd();
+        }
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "time " << runTime_.timeName() << " not written: " << e.what()
+            << exit(FatalError);
     }
     if (cloud_)
     {
@@ -976,11 +1036,35 @@ void demCase::write() const
 
 void demCase::updatePvd() const
 {
+    // Every written time with a state is listed; one whose particles.vtp a
+    // stop or a full disk left missing or cut short gets it again from its
+    // state first.
     std::vector<std::pair<double, std::string>> entries;
-    const instantList times = runTime_.times();
-    for (const instant& t : times)
+    for (const instant& t : runTime_.times())
     {
-        if (isFile(runTime_.path()/t.name()/"particles.vtp"))
+        const fileName dir = runTime_.path()/t.name();
+        const fileName vtp = dir/"particles.vtp";
+        if (!dem::completeVtkFile(vtp) && isFile(dir/"demState"))
+        {
+            try
+            {
+                dem::writeParticlesVtp
+                (
+                    vtp, dem::stateParticles(dir/"demState")
+                );
+                Info<< "DEM: " << vtp << " was missing or cut short; written"
+                    << " again from " << dir/"demState" << endl;
+            }
+            catch (const dem::InputError& e)
+            {
+                WarningInFunction
+                    << vtp << " is missing or cut short and cannot be"
+                    << " written again (" << e.what() << "): time "
+                    << t.name() << " is left out of particles.pvd" << endl;
+                rm(vtp);
+            }
+        }
+        if (dem::completeVtkFile(vtp))
         {
             entries.push_back({t.value(), t.name() + "/particles.vtp"});
         }
