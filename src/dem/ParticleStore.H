@@ -61,8 +61,8 @@ struct ParticleStore
     std::vector<int> quietSteps;        // consecutive steps at rest
     // Force from outside the DEM (the gas: drag and pressure gradient, set
     // by the coupled solver once per CFD step), added to gravity and the
-    // contacts in every step; zero unless a caller sets it. A sleeping
-    // particle stays asleep whatever its external force.
+    // contacts in every half kick (System.H); zero unless a caller sets
+    // it. A sleeping particle stays asleep whatever its external force.
     std::vector<Vec3> externalForce;
     // Neighbour-list bookkeeping of System, moved with the particles when
     // they are re-sorted: the row of the particle's saved springs at the

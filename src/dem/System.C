@@ -749,7 +749,9 @@ void System::kick(double halfStep)
     ParticleStore& p = particles_;
     for (const int i : moving_)
     {
-        p.velocity[i] += halfStep/p.mass[i]*p.force[i];
+        // (the external force of now: one set between two steps acts
+        // from the first half kick of the next, not half a step late)
+        p.velocity[i] += halfStep/p.mass[i]*(p.force[i] + p.externalForce[i]);
         Vec3& w = p.angularVelocity[i];
         const double perInertia = halfStep/p.inertia[i];
         w += perInertia*p.torque[i];
@@ -853,8 +855,7 @@ void System::computeForces()
     ParticleStore& p = particles_;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.force[i] = i < p.nLocal
-          ? Vec3(p.mass[i]*gravity_ + p.externalForce[i]) : Vec3::Zero();
+        p.force[i] = i < p.nLocal ? Vec3(p.mass[i]*gravity_) : Vec3::Zero();
         p.torque[i].setZero();
         p.rollingTorque[i].setZero();
         p.rollingLimit[i] = 0;

@@ -2,14 +2,17 @@
 // advanced by velocity Verlet (SPEC section 2).
 //
 // One step of length dt:
-//   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
+//   v += dt/2 (F + Fe)/m,  w += dt/2 T/I   (half kick)
 //   x += dt v                               (drift)
 //   rebuild the neighbour list if any particle moved more than skin/2 since
 //   the last build (wrapping particles into the periodic domain and making
 //   new ghosts then), else move the ghosts with their owners
-//   F, T = gravity + external force + contacts   (SPEC §2 contact law;
-//          ParticleStore::externalForce, the gas in coupled runs)
-//   v += dt/2 F/m,  w += dt/2 T/I          (half kick)
+//   F, T = gravity + contacts               (SPEC §2 contact law)
+//   v += dt/2 (F + Fe)/m,  w += dt/2 T/I   (half kick)
+// with Fe the external force (ParticleStore::externalForce, the gas in
+// coupled runs) as it is at the kick, so a force set between two steps
+// acts, constant, over the whole of the next one (both its half kicks),
+// and the state written for a restart (F, T) holds no external force.
 //
 // Sleeping (off by default; SPEC §7, "skip what a scene does not need"): a
 // particle that has touched something and moved slower than `speed` (its

@@ -42,6 +42,27 @@ TEST(ExternalForce, constantForceOnFreeParticle)
     EXPECT_LT((x - 0.5*force*t*t/m).norm(), 1e-10*(0.5*force*t*t/m).norm());
 }
 
+// A force changed between two advances acts from the first half kick of
+// the next one, so the momentum gained is each force times the time it was
+// set for, to round-off: the coupled solver sets the gas force once per
+// CFD step, and the gas gets its reaction for exactly one CFD step.
+TEST(ExternalForce, changedForceActsOverTheWholeNextAdvance)
+{
+    System system = freeSystem();
+    system.addParticle(0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.004, 0, 0);
+    const Vec3 first(1e-3, 0, -2e-3), second(-4e-3, 1e-3, 3e-3);
+    const long n = 10;
+    system.particles().externalForce[0] = first;
+    system.advance(n);
+    system.particles().externalForce[0] = second;
+    system.advance(n);
+    const double t = n*system.timeStep();
+    const Vec3 momentum =
+        system.particles().mass[0]*system.particles().velocity[0];
+    const Vec3 impulse = (first + second)*t;
+    EXPECT_LT((momentum - impulse).norm(), 1e-12*impulse.norm());
+}
+
 // Zero unless set: a particle added to a running system feels no
 // external force.
 TEST(ExternalForce, zeroByDefault)
