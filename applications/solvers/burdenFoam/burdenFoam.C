@@ -80,8 +80,9 @@ Description
     turbulenceProperties: simulationType laminar | RAS | LES.
 
     Written fields: U, p, phi, voidage, dragCoefficient (sum w K/V_c,
-    kg/(m^3 s)), particleVelocity (volume-weighted mean per cell), and
-    demState, particles.vtp in the time folders.
+    kg/(m^3 s)), particleVelocity (volume-weighted mean per cell), U_0 and
+    gradP (for restarts, below), and demState, particles.vtp in the time
+    folders.
 
     Stability (the run stops or warns, it never diverges silently):
       - the particles' gas force is explicit over a CFD step, so a
@@ -100,6 +101,15 @@ Description
         written time is named. OpenFOAM's floating-point trap is switched
         off in coupled runs so that these checks, not a signal, end the
         run.
+
+    Restart (startFrom latestTime): besides U, p, phi and the DEM's
+    demState, a written time holds U_0 (the gas velocity before the step's
+    solve, with which that step mapped the drag coefficients the particle
+    forces use) and gradP (the pressure gradient of the particle forces and
+    of the next momentum predictor), so a restart rebuilds the particle
+    forces and continues as the straight run would, bit for bit over the
+    200 steps of tests/cases/coupledRestart, given the doubles back:
+    writeFormat binary or writePrecision 17 (else noted at the start).
 
     Runs decomposed (-parallel) too: the DEM's particles are owned by the
     processor of their cell (src/dem/Decomposition.H).
@@ -224,6 +234,20 @@ int main(int argc, char *argv[])
 
     #include "createFields.H"
 
+    // Exact restarts need the written doubles back (header)
+    if
+    (
+        runTime.writeFormat() == IOstream::ASCII
+     && IOstream::defaultPrecision() < 17
+    )
+    {
+        Info<< "Restart: fields written in ascii with writePrecision "
+            << IOstream::defaultPrecision() << ": a run restarted from a"
+            << " written time continues close to, not exactly as, this run"
+            << " (writeFormat binary or writePrecision 17 for exact"
+            << " restarts)" << nl << endl;
+    }
+
     // Explicit particle forces: refuse a CFD step that makes them diverge
     const scalar maxStableDeltaT = 2*coupling.minRelaxationTime();
     if (!holdParticles && runTime.deltaTValue() > maxStableDeltaT)
@@ -252,6 +276,10 @@ int main(int argc, char *argv[])
     (
         IOobject("lastGoodPhi", runTime.timeName(), mesh), phi
     );
+    volVectorField lastGoodGradP
+    (
+        IOobject("lastGoodGradP", runTime.timeName(), mesh), gradP
+    );
     word lastGoodTime = runTime.timeName();
     word lastWrittenTime = runTime.timeName();
     auto stopWithLastGoodState = [&](const std::string& reason)
@@ -259,6 +287,7 @@ int main(int argc, char *argv[])
         U == lastGoodU;
         p == lastGoodP;
         phi == lastGoodPhi;
+        gradP == lastGoodGradP;
         runTime.writeNow();
         dem.write();
         FatalErrorInFunction
@@ -390,6 +419,7 @@ int main(int argc, char *argv[])
             lastGoodU == U;
             lastGoodP == p;
             lastGoodPhi == phi;
+            lastGoodGradP == gradP;
             lastGoodTime = runTime.timeName();
         }
 

@@ -14,6 +14,10 @@ volVectorField U
     ),
     mesh
 );
+// Written with each time as U_0 (and read back with U): the particles'
+// drag coefficients of a step are mapped with the gas velocity before its
+// solve, and a restart maps them again with it (exact restart)
+U.oldTime().writeOpt() = IOobject::AUTO_WRITE;
 // (the transport model needs a flux; the coupled one, phi, follows below)
 surfaceScalarField phiGas
 (
@@ -97,7 +101,9 @@ particleFluidCoupling coupling
 (
     mesh, couplingProperties, rho.value(), nu.value()
 );
-coupling.map(dem.simulation().system(), U);
+// The mapping of the written time's step, with the gas velocity before
+// that step's solve (U_0 on a restart; U at the start of a run)
+coupling.map(dem.simulation().system(), U.oldTime());
 coupling.voidage().oldTime();
 const volScalarField& voidage = coupling.voidage();
 const volScalarField& pressureVoidage = coupling.pressureVoidage();
@@ -140,7 +146,9 @@ mesh.setFluxRequired(p.name());
 // Kinematic pressure gradient of the particles' pressure-gradient force
 // and of its reaction on the gas (the same field: exact exchange); from
 // the pressure solution on (seriesPressureGradient.H), the plain gradient
-// of the initial pressure before
+// of the initial pressure before. Written with each time and read back on
+// a restart: it follows from the last pressure corrector's conductance,
+// which a restart cannot rebuild.
 volVectorField gradP
 (
     IOobject
@@ -148,8 +156,8 @@ volVectorField gradP
         "gradP",
         runTime.timeName(),
         mesh,
-        IOobject::NO_READ,
-        IOobject::NO_WRITE
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
     ),
     fvc::grad(p)
 );
