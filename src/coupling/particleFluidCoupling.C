@@ -137,7 +137,10 @@ particleFluidCoupling::particleFluidCoupling
     warnedLarger_(false),
     minRelaxationTime_(GREAT),
     momentumToParticles_(Zero),
-    momentumToGas_(Zero)
+    momentumToGas_(Zero),
+    worstCellImbalance_(0),
+    nPressureClamped_(0),
+    pressureForceFraction_(mesh.nCells(), 1)
 {
     readSettings(couplingDict);
 }
@@ -412,7 +415,8 @@ void particleFluidCoupling::map
     }
 
     reduce(particleVolume_, sumOp<scalar>());
-    scalarField alpha(solid/volume);
+    const scalarField alphaMapped(solid/volume);
+    scalarField alpha(alphaMapped);
     pressureVoidage_.primitiveFieldRef() = 1 - alpha;
     smooth(alpha);
     solidVolumeError_ = particleVolume_ > 0
@@ -468,6 +472,24 @@ void particleFluidCoupling::map
             max(pressureVoidage_.primitiveField(), minVoidage_);
     }
     pressureVoidage_.correctBoundaryConditions();
+
+    // Where the mapped voidage is clamped, the gas's pressure term sees the
+    // solid fraction 1 - minimum, not the mapped solid/V_c: its particles
+    // feel the pressure-gradient force of the solid volume (1 - minimum)
+    // V_c the gas sees, shared by volume, so that the two phases exchange
+    // equal and opposite forces in every cell, clamped or not.
+    pressureForceFraction_ = 1;
+    nPressureClamped_ = 0;
+    forAll(solid, celli)
+    {
+        if (1 - alphaMapped[celli] < minVoidage_)
+        {
+            pressureForceFraction_[celli] =
+                (1 - minVoidage_)*volume[celli]/solid[celli];
+            ++nPressureClamped_;
+        }
+    }
+    reduce(nPressureClamped_, sumOp<label>());
 
     // Drag coefficients at the particles, and their sums per cell
     scalarField& coefficient = dragCoefficient_.primitiveFieldRef();
@@ -582,11 +604,12 @@ void particleFluidCoupling::setParticleForces
     const vectorField& gradPc = gradP.primitiveField();
 
     // Particles' side: the share of each cell, w_ic (K_i (U_c + o_i - v_i) -
-    // V_i rho grad(p)_c) in the cell's frame (v_i turned into it), is what
-    // that cell's gas gives; the particle gets the shares turned back into
-    // its own frame. (Across a rotational cyclic face the frames differ,
-    // and only the shares balance term by term.)
-    momentumToParticles_ = Zero;
+    // s_c V_i rho grad(p)_c) in the cell's frame (v_i turned into it; s_c
+    // the pressureForceFraction), is what that cell's gas gives; the
+    // particle gets the shares turned back into its own frame. (Across a
+    // rotational cyclic face the frames differ, and only the shares
+    // balance term by term.)
+    vectorField toParticles(mesh_.nCells(), Zero);
     for (std::size_t i = 0; i < n; ++i)
     {
         const scalar volume =
@@ -603,26 +626,32 @@ void particleFluidCoupling::setParticleForces
                         toVec3(Uc[c])
                       + toCell*(velocityOffset_[i] - p.velocity[i])
                     )
-                  - volume*rho_*toVec3(gradPc[c])
+                  - pressureForceFraction_[c]*volume*rho_*toVec3(gradPc[c])
                 );
-            momentumToParticles_ += toVector(share);
+            toParticles[c] += toVector(share);
             force += toCell.transpose()*share;
         }
         p.externalForce[i] = force;
     }
-    reduce(momentumToParticles_, sumOp<vector>());
 
-    // Gas side: the drag source and the reaction to the pressure-gradient
-    // force ((1 - pressureVoidage) grad(p) of its pressure term), N
-    const scalarField& volume = mesh_.V();
-    momentumToGas_ = gSum
+    // Gas side per cell: the drag source and the reaction to the
+    // pressure-gradient force ((1 - pressureVoidage) grad(p) of its
+    // pressure term), N
+    const vectorField toGas
     (
         (
             dragForceExplicit_.primitiveField()
           - dragCoefficient_.primitiveField()*Uc
           + rho_*(1 - pressureVoidage_.primitiveField())*gradPc
-        )*volume
+        )*mesh_.V()
     );
+    momentumToParticles_ = gSum(toParticles);
+    momentumToGas_ = gSum(toGas);
+    const scalar largestCellRate =
+        max(gMax(mag(toParticles)), gMax(mag(toGas)));
+    worstCellImbalance_ = largestCellRate > 0
+      ? gMax(mag(toParticles + toGas))/largestCellRate
+      : 0;
 }
 
 
@@ -638,7 +667,8 @@ void particleFluidCoupling::report(Ostream& os) const
     os  << ", volume " << particleVolume_ << " m^3, solid volume error "
         << solidVolumeError_ << ", voidage min "
         << gMin(voidage_.primitiveField()) << " (clamped cells "
-        << nClamped_ << ", volume " << clampedVolume_ << " m^3)";
+        << nClamped_ << ", volume " << clampedVolume_ << " m^3; unsmoothed "
+        << nPressureClamped_ << ")";
     if (nLarger_ > 0)
     {
         os  << ", " << nLarger_ << " particles larger than their cells";
@@ -647,9 +677,11 @@ void particleFluidCoupling::report(Ostream& os) const
         << ", particle relaxation time min " << minRelaxationTime_ << " s"
         << nl
         << "Coupling: momentum rate to particles " << momentumToParticles_
-        << " N, to gas " << momentumToGas_ << " N, imbalance "
+        << " N (over the next step), to gas " << momentumToGas_
+        << " N, imbalance "
         << (scale > 0 ? mag(momentumToParticles_ + momentumToGas_)/scale : 0)
-        << endl;
+        << " (|sum of the two| over the larger), worst cell "
+        << worstCellImbalance_ << " (over the largest cell's rate)" << endl;
 }
 
 void particleFluidCoupling::summary(Ostream& os) const

@@ -70,20 +70,28 @@ Description
 
     and the reaction to the pressure-gradient force, (sum_i w_ic V_i/V_c)
     grad(p)_c = (1 - eps_m) grad(p): the fluid's pressure term is
-    -eps_m grad(p) with eps_m the unsmoothed mapped voidage (model B;
-    clamped at the minimum like eps, the only place where the exchange is
-    then not exact). Because u_f,i and grad(p)_i use the same weights as
-    the sums, the momentum the particles get equals minus the momentum the
-    gas gives, to round-off (reported each step; across a rotational cyclic
-    face share by share, each in its cell's frame, v_i turned into it).
-    The particle forces are
-    computed after the gas solve from its final U and p, and held over
-    the DEM sub-steps of the next CFD step.
+    -eps_m grad(p) with eps_m the unsmoothed mapped voidage (model B),
+    clamped at the minimum like eps. In a cell so clamped the gas sees the
+    solid volume (1 - minimum) V_c, less than the mapped one; its particles
+    feel the pressure-gradient force of that volume, shared by volume
+    (their V_i grad(p) times (1 - minimum) V_c/sum_i w_ic V_i), so the
+    exchange stays exact there too. Because u_f,i and grad(p)_i use the
+    same weights as the sums, the momentum the particles get equals minus
+    the momentum the gas gives, to round-off, in every cell (across a
+    rotational cyclic face share by share, each in its cell's frame, v_i
+    turned into it). The log gives each step the total imbalance, |sum of
+    the two rates| over the larger, and the worst cell's, |particles' +
+    gas's rate| over the largest cell rate; the count of cells whose
+    unsmoothed voidage is clamped ("unsmoothed") beside that of eps. The
+    particle forces are computed after the gas solve from its final U and
+    p, and act, constant, over all the DEM sub-steps of the next CFD step
+    (in every half kick, System.H): the particles get the momentum the gas
+    got, one CFD step later.
 
     Model A: the fluid's pressure term is -eps grad(p) with eps the
     voidage of continuity (smoothed, clamped); the particles' forces are
-    the same. A and B agree without smoothing and clamping; with them only
-    B balances the pressure-gradient force exactly.
+    the same. A and B agree without smoothing; with it only B balances the
+    pressure-gradient force exactly.
 
 SourceFiles
     particleFluidCoupling.C
@@ -181,6 +189,15 @@ private:
     scalar minRelaxationTime_;
     vector momentumToParticles_;
     vector momentumToGas_;
+    //- max over cells of |particles' + gas's rate| / the largest cell rate
+    scalar worstCellImbalance_;
+    //- Cells whose unsmoothed mapped voidage is below the clamp
+    label nPressureClamped_;
+
+    //- Per cell, the part of its particles' pressure-gradient force the
+    //  gas's pressure term balances: 1, or in a cell whose mapped voidage
+    //  is clamped (1 - minimum) V_c over its mapped solid volume
+    scalarField pressureForceFraction_;
 
     void locate(const dem::System& dem);
     void smooth(scalarField& alpha) const;

@@ -43,9 +43,13 @@ Description
     semi-implicitly, S_drag = sum_i w_ic K_i (v_i - U_c)/V_c with U_c
     implicit (fvm::Sp), so a dense bed is stable at a CFD step independent
     of the DEM step. The particles' forces are computed from the final U
-    and p of a CFD step and act, constant, over the DEM sub-steps of the
-    next one; the momentum rates of both phases are equal and opposite to
-    round-off (logged as the imbalance). The forces on a particle are
+    and p of a CFD step and act, constant, over all the DEM sub-steps of
+    the next one: the momentum the gas gets in a step is minus what the
+    particles get over the next, to round-off in every cell, clamped or
+    not (model A with smoothing excepted; logged as the imbalance, of the
+    total and of the worst cell, particleFluidCoupling.H). Over a run the
+    two phases' momentum so differs from a balance only by the exchange in
+    flight, deltaT times the last step's rate. The forces on a particle are
     explicit over a CFD step, so the step should stay below the shortest
     particle relaxation time m_i/K_i (warned, with the numbers, when not).
 
