@@ -313,10 +313,26 @@ int main(int argc, char *argv[])
     {
         return std::chrono::duration<double>(clock::now() - start).count();
     };
+    // The time as a whole number of steps from zero: a sum of deltaT from
+    // the start and a start read from a folder name differ in the last
+    // digits, and a time-dependent boundary value (a table) with them, so
+    // a run and one restarted from any of its written times would part by
+    // round-off. (Left alone if deltaT does not divide the time.)
+    auto onStepGrid = [&runTime]()
+    {
+        const scalar dt = runTime.deltaTValue();
+        const scalar steps = std::round(runTime.value()/dt);
+        if (mag(runTime.value() - steps*dt) < 1e-6*dt)
+        {
+            runTime.setTime(steps*dt, runTime.timeIndex());
+        }
+    };
+    onStepGrid();
     label nSteps = 0;
     while (runTime.run())
     {
         ++runTime;
+        onStepGrid();
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // 1. DEM to the new time under the forces of the last gas state
