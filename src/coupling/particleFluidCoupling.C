@@ -193,7 +193,7 @@ void particleFluidCoupling::readSettings(const dictionary& dict)
             << " is outside [0, 100]" << exit(FatalIOError);
     }
     minVoidage_ = v.getOrDefault<scalar>("minimum", 0.3);
-    if (!(minVoidage_ > 0 && minVoidage_ < 1))
+    if (!(minVoidage_ > 0 && minVoidage_ < 1))      // (nan fails too)
     {
         FatalIOErrorInFunction(v)
             << "entry 'minimum' = " << minVoidage_

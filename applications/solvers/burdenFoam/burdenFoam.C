@@ -129,6 +129,8 @@ Description
 #include "PhaseIncompressibleTurbulenceModel.H"
 
 #include "caseGuards.H"
+#include "entryChecks.H"
+#include "sigFpe.H"
 #include "demCase.H"
 #include "particleFluidCoupling.H"
 #include "seriesPressureGradient.H"
@@ -197,17 +199,39 @@ int main(int argc, char *argv[])
     caseGuards::beforeTime(args);
     #include "createTime.H"
 
-    IOdictionary couplingProperties
-    (
-        IOobject
+    // (parsed with the floating-point trap off: an entry that evaluates
+    // to inf or nan reaches the checks, which name it)
+    const IOdictionary couplingProperties = [&runTime]()
+    {
+        sigFpe::ignore untrapped;
+        return IOdictionary
         (
-            "couplingProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
+            IOobject
+            (
+                "couplingProperties",
+                runTime.constant(),
+                runTime,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            )
+        );
+    }();
+    checkKeywords
+    (
+        couplingProperties,
+        {
+            "gas", "holdParticles", "maxCourant", "dragModel",
+            "momentumModel", "gasVelocity", "voidage"
+        }
     );
+    if (couplingProperties.found("voidage"))
+    {
+        checkKeywords
+        (
+            couplingProperties.subDict("voidage"),
+            {"scheme", "smoothingPasses", "minimum"}
+        );
+    }
     const bool gas = couplingProperties.get<bool>("gas");
 
     if (!gas)
