@@ -54,6 +54,7 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
+#include "entryChecks.H"
 #include "argList.H"
 #include "Time.H"
 #include "polyMesh.H"
@@ -197,9 +198,10 @@ std::vector<scalar> cylindricalKey
     const bool azimuth
 )
 {
-    const point origin = coeffs.getOrDefault<point>("origin", Zero);
-    vector axis = coeffs.getOrDefault<vector>("axis", vector(0, 0, 1));
-    axis /= mag(axis);
+    const point origin = coeffs.found("origin")
+      ? finiteVector(coeffs, "origin") : point::zero;
+    const vector axis = coeffs.found("axis")
+      ? unitDirection(coeffs, "axis") : vector(0, 0, 1);
     vector e1 = vector(1, 0, 0) - axis.x()*axis;
     if (mag(e1) < 0.1)
     {
@@ -254,9 +256,10 @@ int main(int argc, char *argv[])
     const label nDomains = decomposeDict.get<label>("numberOfSubdomains");
     const dictionary& coeffs =
         decomposeDict.subOrEmptyDict("burdenDecomposeCoeffs");
+    checkKeywords(coeffs, {"method", "particleWeight", "origin", "axis"});
     const word method = coeffs.getOrDefault<word>("method", "azimuthal");
-    const scalar particleWeight =
-        coeffs.getOrDefault<scalar>("particleWeight", 20);
+    const scalar particleWeight = coeffs.found("particleWeight")
+      ? finiteScalar(coeffs, "particleWeight") : 20;
     if (nDomains < 1 || particleWeight < 0)
     {
         FatalIOErrorInFunction(decomposeDict)

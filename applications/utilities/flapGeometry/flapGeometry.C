@@ -116,6 +116,7 @@ Bad input
 #include "IFstream.H"
 #include "OSspecific.H"
 #include "dictionary.H"
+#include "entryChecks.H"
 
 #include "TriangleMeshWall.H"
 
@@ -500,7 +501,14 @@ int main(int argc, char *argv[])
     Params P;
 
     // --- input, each entry refused outside its range ---------------------
+    checkKeywords
+    (
+        dict,
+        {"vessel", "innerPipe", "outerPipe", "pipes", "flap", "tessellation"},
+        true
+    );
     const dictionary& vd = dict.subDict("vessel");
+    checkKeywords(vd, {"radius", "height", "sectorAngle", "bedThickness"});
     P.vesselRadius = getInRange(vd, "radius", 0, inf, false, false, "m");
     P.vesselHeight = getInRange(vd, "height", 0, inf, false, false, "m");
     P.sectorAngle = getInRange(vd, "sectorAngle", 0, 120, false, true, "deg");
@@ -522,6 +530,8 @@ int main(int argc, char *argv[])
 
     const dictionary& ipd = dict.subDict("innerPipe");
     const dictionary& opd = dict.subDict("outerPipe");
+    checkKeywords(ipd, {"innerDiameter", "length"});
+    checkKeywords(opd, {"innerDiameter", "length"});
     P.innerRadius =
         0.5*getInRange(ipd, "innerDiameter", 0, inf, false, false, "m");
     P.innerLength = getInRange(ipd, "length", 0, inf, false, false, "m");
@@ -533,12 +543,24 @@ int main(int argc, char *argv[])
     P.outerLength = getInRange(opd, "length", 0, inf, false, false, "m");
 
     const dictionary& pd = dict.subDict("pipes");
+    checkKeywords
+    (
+        pd, {"inclination", "outletRadius", "outletHeight", "azimuth"}
+    );
     P.inclination = getInRange(pd, "inclination", 0, 75, true, true, "deg");
     P.outletRadius = getInRange(pd, "outletRadius", 0, inf, true, false, "m");
     P.outletHeight = getInRange(pd, "outletHeight", 0, inf, false, false, "m");
     P.azimuth = getInRange(pd, "azimuth", -360, 360, true, true, "deg");
 
     const dictionary& fd = dict.subDict("flap");
+    checkKeywords
+    (
+        fd,
+        {
+            "shape", "angle", "width", "length", "hingeDrop", "arcRadius",
+            "vDepth", "vAngle", "bottomWidth"
+        }
+    );
     P.shape = fd.get<word>("shape");
     if (!shapes.found(P.shape))
     {
@@ -589,6 +611,14 @@ int main(int argc, char *argv[])
     }
 
     const dictionary td = dict.subOrEmptyDict("tessellation");
+    checkKeywords
+    (
+        td,
+        {
+            "pipeSegments", "arcSegments", "maxEdge", "vesselSegments",
+            "vesselMaxEdge"
+        }
+    );
     P.pipeSegments = getCount(td, "pipeSegments", 48, 8);
     P.arcSegments = getCount(td, "arcSegments", 32, 2);
     if (P.arcSegments % 2)
