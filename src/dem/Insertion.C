@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace dem
 {
@@ -287,6 +288,19 @@ int Inserter::insertDue
         if (!placed)
         {
             ++nDeferred_;
+            if (insertedCount_ == 0 && nDeferred_ >= maxDeferredWithoutAny)
+            {
+                throw std::runtime_error
+                (
+                    "insertion " + name_ + ": no particle found room in its"
+                    " region in " + std::to_string(nDeferred_) + " tries of "
+                    + std::to_string(maxAttempts) + " random places each"
+                    " (every place overlapped a wall, a particle or a"
+                    " periodic image, or lay outside the periodic sector):"
+                    " check the region against the walls; a plane wall's"
+                    " normal points into the space the particles may fill"
+                );
+            }
             break;
         }
     }

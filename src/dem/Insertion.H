@@ -14,6 +14,11 @@
 // With an insertion interval the due mass is inserted in batches at most
 // that often: a fast pour (bed generation) then does not force a new
 // neighbour list every step.
+//
+// An inserter that has never placed a particle after maxDeferredWithoutAny
+// deferrals stops the run (std::runtime_error naming it and the likely
+// cause): a region that lies in a wall, for example behind a plane whose
+// normal points the wrong way, would otherwise run on with no particle.
 #pragma once
 
 #include "Decomposition.H"
@@ -95,6 +100,7 @@ public:
     double targetMass(double t) const;
     // Particles that found no room so far (retried later).
     long nDeferred() const { return nDeferred_; }
+    static constexpr long maxDeferredWithoutAny = 20;
 
     // Restart state: inserted masses, count and the random generator.
     std::string state() const;
