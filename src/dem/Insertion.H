@@ -22,6 +22,7 @@
 #pragma once
 
 #include "Decomposition.H"
+#include "SizeClass.H"
 #include "System.H"
 #include "Types.H"
 
@@ -31,14 +32,6 @@
 
 namespace dem
 {
-
-struct SizeClass
-{
-    std::string name;
-    double diameter;
-    double massFraction;
-    int material;
-};
 
 // Where new particles appear: a box, or a cylinder (base centre, axis,
 // radius, length), e.g. a short length of the inner pipe.

@@ -278,6 +278,7 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
     writeVtk_(true),
     rayleighTime_(0),
     contactTime_(0),
+    dampedLimit_(0),
     impactSpeed_(0),
     wallClockStart_(std::chrono::steady_clock::now()),
     lastReport_{0, runTime.value(), 0, 0, 0}
@@ -663,54 +664,20 @@ void demCase::read()
         }
     }
 
-    // Time step: 20% of the Rayleigh time of the smallest particle by
-    // default; refused above the limits of TimeStep.H.
+    // Time step: the library's rule (TimeStep.H), refused above its limit
     double smallest = sizeClasses_[0].diameter;
-    int smallestClass = 0;
-    for (std::size_t c = 0; c < sizeClasses_.size(); ++c)
+    for (const dem::SizeClass& c : sizeClasses_)
     {
-        if (sizeClasses_[c].diameter < smallest)
-        {
-            smallest = sizeClasses_[c].diameter;
-            smallestClass = int(c);
-        }
+        smallest = std::min(smallest, c.diameter);
     }
-    const dem::Material& smallMaterial =
-        table.material(sizeClasses_[smallestClass].material);
-    rayleighTime_ = dem::rayleighTime(smallMaterial, 0.5*smallest);
     impactSpeed_ = positiveScalar(dict, "maxImpactSpeed");
-    {
-        // Shortest contact: the smallest particle against the stiffest
-        // partner (any material, walls included).
-        const double r = 0.5*smallest;
-        const double m = smallMaterial.density*M_PI/6*std::pow(smallest, 3);
-        contactTime_ = GREAT;
-        for (int b = 0; b < table.size(); ++b)
-        {
-            const double eStar =
-                table.pair(sizeClasses_[smallestClass].material, b)
-               .effectiveYoungs;
-            const bool wall = table.material(b).wall;
-            contactTime_ = std::min
-            (
-                contactTime_,
-                dem::hertzContactTime
-                (
-                    wall ? m : 0.5*m, wall ? r : 0.5*r, eStar, impactSpeed_
-                )
-            );
-        }
-    }
-    const double dtLimit = std::min
-    (
-        dem::maxRayleighFraction*rayleighTime_,
-        contactTime_/dem::minStepsPerContact
-    );
-    double dt = std::min
-    (
-        dem::defaultRayleighFraction*rayleighTime_,
-        contactTime_/dem::minStepsPerContact
-    );
+    const dem::StepRule rule = dem::stepRule(table, sizeClasses_, impactSpeed_);
+    rayleighTime_ = rule.rayleighTime;
+    contactTime_ = rule.contactTime;
+    dampedLimit_ = rule.dampedLimit;
+    dampedPair_ = rule.dampedPair;
+    const double dtLimit = rule.stableLimit;
+    double dt = rule.defaultStep;
     if (dict.found("timeStep"))
     {
         // "auto" or a number of seconds
@@ -736,9 +703,11 @@ void demCase::read()
             << "entry 'timeStep' = " << dt << " s is unstable: the limit is "
             << dtLimit << " s (" << 100*dem::maxRayleighFraction
             << "% of the Rayleigh time " << rayleighTime_ << " s of the "
-            << smallest << " m particles, and a fifth of the Hertz contact "
+            << smallest << " m particles, a fifth of the Hertz contact "
             << "time " << contactTime_ << " s at maxImpactSpeed "
-            << impactSpeed_ << " m/s)" << exit(FatalIOError);
+            << impactSpeed_ << " m/s, and the damped contact limit "
+            << dampedLimit_ << " s of " << dampedPair_.c_str() << ")"
+            << exit(FatalIOError);
     }
     // A whole number of DEM steps per caller step.
     const double outer = runTime_.deltaTValue();
@@ -1204,7 +1173,11 @@ autoPtr<polyMesh> readMeshIfPresent(const Time& runTime)
 
 void demCase::runAlone(Time& runTime)
 {
-    Info<< "DEM: time step " << timeStep() << " s, "
+    Info<< "DEM: time step " << timeStep() << " s = "
+        << 100*timeStep()/rayleighTime_ << "% of the Rayleigh time, "
+        << 100*timeStep()/contactTime_ << "% of the shortest Hertz contact, "
+        << 100*timeStep()/dampedLimit_ << "% of the damped contact limit ("
+        << dampedPair_.c_str() << " at " << impactSpeed_ << " m/s), "
         << label(std::round(runTime.deltaTValue()/timeStep()))
         << " steps per time step " << runTime.deltaTValue() << " s"
         << nl << endl;

@@ -80,6 +80,8 @@ class demCase
     // Log and progress
     double rayleighTime_;
     double contactTime_;
+    double dampedLimit_;            // TimeStep.H, of the pair dampedPair_
+    std::string dampedPair_;
     double impactSpeed_;
     std::chrono::steady_clock::time_point wallClockStart_;
     struct ReportPoint
