@@ -3,6 +3,7 @@
 #include "RestitutionCalibration.H"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -57,6 +58,20 @@ double pairValue
     return 0.5*(a + b);
 }
 
+// A material's share of 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j and of
+// 1/G* = 2(2-nu_i)(1+nu_i)/E_i + ...: none for a rigid wall.
+double youngsCompliance(const Material& m)
+{
+    return m.rigid ? 0
+      : (1 - m.poissonRatio*m.poissonRatio)/m.youngsModulus();
+}
+
+double shearModulusCompliance(const Material& m)
+{
+    return m.rigid ? 0
+      : 2*(2 - m.poissonRatio)*(1 + m.poissonRatio)/m.youngsModulus();
+}
+
 // The calibration integrates an ODE; materials repeat the same few values.
 double cachedDampingBeta(double restitution)
 {
@@ -75,24 +90,54 @@ double cachedDampingBeta(double restitution)
 
 void Material::validate(const std::string& file) const
 {
-    // Every value finite; the density within that of solids (a density of
-    // 1e-30 would give a step of 1e-22 s).
     const std::string prefix = "materials." + name + ".";
-    requireRange
-    (
-        density >= 1 && density <= 1e5, file, prefix + "density", density,
-        "[1, 1e5] kg/m3"
-    );
-    requireRange
-    (
-        shearModulus > 0 && std::isfinite(shearModulus), file,
-        prefix + "shearModulus", shearModulus, "(0, inf) Pa"
-    );
-    requireRange
-    (
-        poissonRatio >= 0 && poissonRatio < 0.5, file,
-        prefix + "poissonRatio", poissonRatio, "[0, 0.5)"
-    );
+    auto require = [&](double value, const char* entry)
+    {
+        if (std::isnan(value))
+        {
+            throw InputError
+            (
+                file, prefix + entry,
+                "missing: every material must give it (there is no default)"
+            );
+        }
+    };
+    if (rigid && !wall)
+    {
+        throw InputError
+        (
+            file, prefix + "rigid", "only a wall material can be rigid"
+        );
+    }
+    // The density within that of solids (a density of 1e-30 would give a
+    // step of 1e-22 s); a wall's is not used.
+    if (!wall || !std::isnan(density))
+    {
+        require(density, "density");
+        requireRange
+        (
+            density >= 1 && density <= 1e5, file, prefix + "density",
+            density, "[1, 1e5] kg/m3"
+        );
+    }
+    if (!rigid)
+    {
+        require(shearModulus, "shearModulus");
+        require(poissonRatio, "poissonRatio");
+        requireRange
+        (
+            shearModulus > 0 && std::isfinite(shearModulus), file,
+            prefix + "shearModulus", shearModulus, "(0, inf) Pa"
+        );
+        requireRange
+        (
+            poissonRatio >= 0 && poissonRatio < 0.5, file,
+            prefix + "poissonRatio", poissonRatio, "[0, 0.5)"
+        );
+    }
+    require(restitution, "restitution");
+    require(slidingFriction, "slidingFriction");
+    require(rollingFriction, "rollingFriction");
     requireRange
     (
         restitution > 0 && restitution <= 1, file, prefix + "restitution",
@@ -163,14 +208,16 @@ MaterialTable::MaterialTable
             const Material& ma = materials_[a];
             const Material& mb = materials_[b];
             const InteractionOverride& o = pairOverride[a*n + b];
-            const double nuA = ma.poissonRatio, nuB = mb.poissonRatio;
-            const double eA = ma.youngsModulus(), eB = mb.youngsModulus();
-
             PairCoefficients& p = pairs_[a*n + b];
-            p.effectiveYoungs =
-                1/((1 - nuA*nuA)/eA + (1 - nuB*nuB)/eB);
+            // (a rigid wall adds no compliance; two rigid walls never touch)
+            const double compliance =
+                youngsCompliance(ma) + youngsCompliance(mb);
+            const double shearCompliance =
+                shearModulusCompliance(ma) + shearModulusCompliance(mb);
+            const double stiffest = std::numeric_limits<double>::max();
+            p.effectiveYoungs = compliance > 0 ? 1/compliance : stiffest;
             p.effectiveShear =
-                1/(2*(2 - nuA)*(1 + nuA)/eA + 2*(2 - nuB)*(1 + nuB)/eB);
+                shearCompliance > 0 ? 1/shearCompliance : stiffest;
             p.restitution = pairValue
             (
                 o.restitution, ma, ma.restitution, mb, mb.restitution

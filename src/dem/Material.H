@@ -2,6 +2,7 @@
 // materials (paper Table 1; SPEC section 2).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,26 +10,34 @@ namespace dem
 {
 
 // Bulk properties of one material. Walls are materials too: a wall is a body
-// of infinite radius and mass with its own E, nu, e, mu_s, mu_r.
+// of infinite radius and mass with its own E, nu, e, mu_s, mu_r. Nothing has
+// a default: a property left unset (NaN) is refused by validate(), which
+// names it. A wall's density is not used; a rigid wall (of infinite
+// stiffness, so that E* and G* of its contacts are the particle's alone)
+// takes no elastic property.
 struct Material
 {
+    static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+
     std::string name;
-    double density = 3500;          // kg/m3
-    double shearModulus = 1e7;      // G, Pa
-    double poissonRatio = 0.25;     // nu, [0, 0.5)
-    double restitution = 0.5;       // e with a like material, (0, 1]
-    double slidingFriction = 0.5;   // mu_s with a like material, >= 0
-    double rollingFriction = 0.05;  // mu_r with a like material, >= 0
+    double density = unset;         // kg/m3, [1, 1e5]
+    double shearModulus = unset;    // G, Pa
+    double poissonRatio = unset;    // nu, [0, 0.5)
+    double restitution = unset;     // e with a like material, (0, 1]
+    double slidingFriction = unset; // mu_s with a like material, >= 0
+    double rollingFriction = unset; // mu_r with a like material, >= 0
     // A wall material's e, mu_s and mu_r are its values against particles
     // (the paper gives particle-wall properties that way).
     bool wall = false;
+    bool rigid = false;             // walls only
 
     double youngsModulus() const
     {
         return 2*shearModulus*(1 + poissonRatio);
     }
 
-    // Throws InputError naming `file`, the entry and its allowed range.
+    // Throws InputError naming `file`, the entry and its allowed range, or
+    // the entry that is missing.
     void validate(const std::string& file) const;
 };
 

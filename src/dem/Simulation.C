@@ -573,7 +573,8 @@ std::vector<int> mapMaterials
                 " case's materials"
             );
         }
-        if (table.material(m).density != density)
+        // (a wall's density is not used)
+        if (!table.material(m).wall && table.material(m).density != density)
         {
             std::ostringstream msg;
             msg << "material '" << name << "' has density " << density

@@ -50,7 +50,7 @@ dem::Material readMaterial(const word& name, const dictionary& d)
     (
         d,
         {
-            "wall", "density", "poissonRatio", "shearModulus",
+            "wall", "rigid", "density", "poissonRatio", "shearModulus",
             "youngsModulus", "restitution", "slidingFriction",
             "rollingFriction"
         }
@@ -58,17 +58,44 @@ dem::Material readMaterial(const word& name, const dictionary& d)
     dem::Material m;
     m.name = name;
     m.wall = d.lookupOrDefault<bool>("wall", false);
-    m.density = finiteScalar(d, "density");
-    m.poissonRatio = finiteScalar(d, "poissonRatio");
-    if (d.found("shearModulus"))
+    m.rigid = d.lookupOrDefault<bool>("rigid", false);
+    if (m.rigid && !m.wall)
     {
-        m.shearModulus = finiteScalar(d, "shearModulus");
+        FatalIOErrorInFunction(d)
+            << "entry 'rigid': only a wall material can be rigid (add"
+            << " 'wall true;')" << exit(FatalIOError);
+    }
+    // (a wall's density is not used)
+    if (!m.wall || d.found("density"))
+    {
+        m.density = finiteScalar(d, "density");
+    }
+    if (m.rigid)
+    {
+        for (const word key : {"shearModulus", "youngsModulus", "poissonRatio"})
+        {
+            if (d.found(key))
+            {
+                FatalIOErrorInFunction(d)
+                    << "entry '" << key << "': a rigid wall has no elastic"
+                    << " property (its contacts take the particle's alone)"
+                    << exit(FatalIOError);
+            }
+        }
     }
     else
     {
-        // (checked as given: a negative E is named as E, not as G)
-        const scalar youngs = positiveScalar(d, "youngsModulus");
-        m.shearModulus = youngs/(2*(1 + m.poissonRatio));
+        m.poissonRatio = finiteScalar(d, "poissonRatio");
+        if (d.found("shearModulus"))
+        {
+            m.shearModulus = finiteScalar(d, "shearModulus");
+        }
+        else
+        {
+            // (checked as given: a negative E is named as E, not as G)
+            const scalar youngs = positiveScalar(d, "youngsModulus");
+            m.shearModulus = youngs/(2*(1 + m.poissonRatio));
+        }
     }
     m.restitution = finiteScalar(d, "restitution");
     m.slidingFriction = finiteScalar(d, "slidingFriction");
@@ -77,6 +104,7 @@ dem::Material readMaterial(const word& name, const dictionary& d)
     checked(d, [&]() { m.validate(d.name()); return 0; });
     return m;
 }
+
 
 dem::InsertionRegion readRegion(const dictionary& d)
 {
