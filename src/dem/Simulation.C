@@ -64,6 +64,28 @@ Vec3 readVec(std::istream& is)
     return Vec3(x, y, z);
 }
 
+// The first fields of a particle line: its id, material and size class
+// (the state's indices), radius, position, velocity and spin.
+struct ParticleHead
+{
+    Label id;
+    int material;
+    int sizeClass;
+    double radius;
+    Vec3 x, v, w;
+};
+
+ParticleHead readParticleHead(std::istream& is)
+{
+    ParticleHead h;
+    is >> h.id >> h.material >> h.sizeClass;
+    h.radius = readHex(is);
+    h.x = readVec(is);
+    h.v = readVec(is);
+    h.w = readVec(is);
+    return h;
+}
+
 void expectWord(std::istream& is, const std::string& word, const std::string& file)
 {
     std::string token;
@@ -419,10 +441,7 @@ std::vector<Vec3> statePositions(const std::string& fileName)
     std::vector<Vec3> x(n);
     for (std::size_t i = 0; i < n && is; ++i)
     {
-        std::string id, material, sizeClass;
-        is >> id >> material >> sizeClass;
-        readHex(is);                            // radius
-        x[i] = readVec(is);
+        x[i] = readParticleHead(is).x;
         std::getline(is, line);
     }
     if (!is)
@@ -452,19 +471,17 @@ ParticleStore stateParticles(const std::string& fileName)
     ParticleStore p;
     for (std::size_t i = 0; i < n && is; ++i)
     {
-        Label id;
-        int material, sizeClass;
-        is >> id >> material >> sizeClass;
-        const double radius = readHex(is);
-        const Vec3 x = readVec(is);
-        const Vec3 v = readVec(is);
-        const Vec3 w = readVec(is);
+        const ParticleHead h = readParticleHead(is);
         std::getline(is, line);
-        if (material < 0 || material >= int(density.size()))
+        if (h.material < 0 || h.material >= int(density.size()))
         {
             throw InputError(fileName, "particles", "material index out of range");
         }
-        p.addLocal(id, x, v, w, radius, density[material], material, sizeClass);
+        p.addLocal
+        (
+            h.id, h.x, h.v, h.w, h.radius, density[h.material], h.material,
+            h.sizeClass
+        );
     }
     if (!is)
     {
@@ -743,13 +760,9 @@ void Simulation::readPart
     };
     for (std::size_t i = 0; i < n && is; ++i)
     {
-        Label id;
-        int material, sizeClass;
-        is >> id >> material >> sizeClass;
-        const double radius = readHex(is);
-        const Vec3 x = readVec(is);
-        const Vec3 v = readVec(is);
-        const Vec3 w = readVec(is);
+        const ParticleHead h = readParticleHead(is);
+        const Label id = h.id;
+        const int material = h.material, sizeClass = h.sizeClass;
         force[base + i] = readVec(is);
         torque[base + i] = readVec(is);
         rollingTorque[base + i] = readVec(is);
@@ -790,8 +803,8 @@ void Simulation::readPart
               + " not in the state's " + std::to_string(sizeClassOf.size())
               + " size classes");
         }
-        if (!(radius > 0 && std::isfinite(radius)) || !x.allFinite()
-         || !v.allFinite() || !w.allFinite() || !force[base + i].allFinite()
+        if (!(h.radius > 0 && std::isfinite(h.radius)) || !h.x.allFinite()
+         || !h.v.allFinite() || !h.w.allFinite() || !force[base + i].allFinite()
          || !torque[base + i].allFinite())
         {
             refuse(id, "has a radius, position, velocity, spin or load that"
@@ -803,7 +816,7 @@ void Simulation::readPart
         }
         system_.addParticle
         (
-            id, x, v, w, radius, materialOf[material],
+            id, h.x, h.v, h.w, h.radius, materialOf[material],
             classesNamed ? sizeClassOf[sizeClass] : sizeClass
         );
     }

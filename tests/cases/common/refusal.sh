@@ -42,35 +42,32 @@ _refusalWords() {  # <label> <log> <words...>: all named in the log?
     done
 }
 
-expectRefused() {
-    local label=$1 case=$2
-    shift 2
+# _refusalExpect <refused|accepted> <label> <case> <words...> -- <command...>
+_refusalExpect() {
+    local kind=$1 label=$2 case=$3
+    shift 3
     local words=()
     while [ "$1" != "--" ]; do words+=("$1"); shift; done
     shift
     local log=$case/log.$label status=0
     _refusalRun "$case" "$log" "$@" || status=$?
-    if [ "$status" -eq 0 ]; then _refusalFail "$label" "accepted (exit 0)" "$log"; return 0; fi
-    if [ "$status" -ge 124 ]; then _refusalFail "$label" "exit $status (a hang, a signal or a crash)" "$log"; return 0; fi
-    if grep -qE "printStack|Segmentation|terminate called" "$log"; then _refusalFail "$label" "a stack trace" "$log"; return 0; fi
-    _refusalWords "$label" "$log" "FATAL" "${words[@]}" || return 0
-    echo "  ok    $label: $(grep -h -m1 -A1 "FATAL" "$log" | tail -1 | cut -c1-120)"
+    if [ "$kind" = accepted ]
+    then
+        if [ "$status" -ne 0 ]; then _refusalFail "$label" "exit $status" "$log"; return 0; fi
+        _refusalWords "$label" "$log" "${words[@]}" || return 0
+        echo "  ok    $label: accepted as it should be"
+    else
+        if [ "$status" -eq 0 ]; then _refusalFail "$label" "accepted (exit 0)" "$log"; return 0; fi
+        if [ "$status" -ge 124 ]; then _refusalFail "$label" "exit $status (a hang, a signal or a crash)" "$log"; return 0; fi
+        if grep -qE "printStack|Segmentation|terminate called" "$log"; then _refusalFail "$label" "a stack trace" "$log"; return 0; fi
+        _refusalWords "$label" "$log" "FATAL" "${words[@]}" || return 0
+        echo "  ok    $label: $(grep -h -m1 -A1 "FATAL" "$log" | tail -1 | cut -c1-120)"
+    fi
     refusalPassed=$((refusalPassed + 1))
 }
 
-expectAccepted() {
-    local label=$1 case=$2
-    shift 2
-    local words=()
-    while [ "$1" != "--" ]; do words+=("$1"); shift; done
-    shift
-    local log=$case/log.$label status=0
-    _refusalRun "$case" "$log" "$@" || status=$?
-    if [ "$status" -ne 0 ]; then _refusalFail "$label" "exit $status" "$log"; return 0; fi
-    _refusalWords "$label" "$log" "${words[@]}" || return 0
-    echo "  ok    $label: accepted as it should be"
-    refusalPassed=$((refusalPassed + 1))
-}
+expectRefused() { _refusalExpect refused "$@"; }
+expectAccepted() { _refusalExpect accepted "$@"; }
 
 refusalSummary() {
     echo "$1: $refusalPassed passed, $refusalFailed failed"
