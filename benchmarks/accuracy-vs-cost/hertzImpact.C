@@ -1,5 +1,5 @@
 // accuracy-vs-cost: the Hertz impact of a 5 mm DRI sphere on the steel
-// floor (the materials of SPEC §2, tests/unit/TestScenes.H) at DEM time
+// floor (the materials of doc/theory.md §2, tests/unit/TestScenes.H) at DEM time
 // steps of 1-40% of its Rayleigh time T_R (src/dem/TimeStep.H).
 //
 // For each step, as a fraction of T_R, one CSV line:

@@ -2,7 +2,7 @@
   burdenFoam: particleFluidCoupling
 
 Description
-    The OpenFOAM side of the unresolved CFD-DEM coupling (SPEC §3): maps the
+    The OpenFOAM side of the unresolved CFD-DEM coupling (doc/theory.md §3): maps the
     DEM particles to the gas mesh (void fraction, drag coefficient, particle
     velocity) and gives the particles the gas forces.
 

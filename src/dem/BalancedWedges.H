@@ -1,5 +1,5 @@
 // Ownership by azimuthal wedges whose cuts follow the measured load, for
-// DEM-only runs of a rotational sector (Decomposition.H; SPEC §1, parallel
+// DEM-only runs of a rotational sector (Decomposition.H; doc/theory.md §1, parallel
 // runs).
 //
 // Rank r owns the particles whose azimuth phi about the sector's axis

@@ -1,4 +1,4 @@
-// A DEM decomposed over ranks (SPEC §1, parallel runs).
+// A DEM decomposed over ranks (doc/theory.md §1, parallel runs).
 //
 // Ownership: each rank owns the particles whose centre lies in its part of
 // the domain (Partition; for the OpenFOAM solvers the cells of its piece of

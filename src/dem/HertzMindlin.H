@@ -1,5 +1,5 @@
 // Hertz-Mindlin contact with constant directional torque rolling friction:
-// the contact law of the paper's Table 1 (SPEC section 2), as EDEM uses it.
+// the contact law of the paper's Table 1 (doc/theory.md §2), as EDEM uses it.
 //
 // For a contact between body i and body j (j may be a wall: infinite radius
 // and mass), with unit normal n pointing from j to i, overlap dn > 0,

@@ -1,4 +1,4 @@
-// Insertion of particles at a mass flow rate (SPEC §4: 0.14 kg/s of the
+// Insertion of particles at a mass flow rate (doc/theory.md §4: 0.14 kg/s of the
 // 5/8/11 mm mix through the inner pipe; bed generation by pouring).
 //
 // The size mix is given by mass fractions. The inserter keeps the inserted

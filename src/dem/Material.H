@@ -1,5 +1,5 @@
 // Particle and wall materials, and the interaction properties of a pair of
-// materials (paper Table 1; SPEC section 2).
+// materials (paper Table 1; doc/theory.md §2).
 #pragma once
 
 #include <limits>

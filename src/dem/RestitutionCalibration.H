@@ -1,5 +1,5 @@
 // Damping coefficient beta that gives a set coefficient of restitution for a
-// Hertz contact with the 2 sqrt(5/6) beta sqrt(Sn m*) damping of SPEC §2.
+// Hertz contact with the 2 sqrt(5/6) beta sqrt(Sn m*) damping of doc/theory.md §2.
 //
 // With Sn = 2 E* sqrt(R* delta) and Fn = 4/3 E* sqrt(R*) delta^(3/2), scaling
 // delta by L and time by sqrt(m*/(kn sqrt(L))) (kn = 4/3 E* sqrt(R*)) turns

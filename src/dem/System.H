@@ -1,5 +1,5 @@
 // A DEM system: particles, walls, periodic boundaries and the contact law,
-// advanced by velocity Verlet (SPEC section 2).
+// advanced by velocity Verlet (doc/theory.md §2).
 //
 // One step of length dt:
 //   v += dt/2 (F + Fe)/m,  w += dt/2 T/I   (half kick)
@@ -7,14 +7,14 @@
 //   rebuild the neighbour list if any particle moved more than skin/2 since
 //   the last build (wrapping particles into the periodic domain and making
 //   new ghosts then), else move the ghosts with their owners
-//   F, T = gravity + contacts               (SPEC §2 contact law)
+//   F, T = gravity + contacts               (doc/theory.md §2 contact law)
 //   v += dt/2 (F + Fe)/m,  w += dt/2 T/I   (half kick)
 // with Fe the external force (ParticleStore::externalForce, the gas in
 // coupled runs) as it is at the kick, so a force set between two steps
 // acts, constant, over the whole of the next one (both its half kicks),
 // and the state written for a restart (F, T) holds no external force.
 //
-// Sleeping (off by default; SPEC §7, "skip what a scene does not need"): a
+// Sleeping (off by default; doc/theory.md §7, "skip what a scene does not need"): a
 // particle that has touched something and moved slower than `speed` (its
 // centre and its surface spin) for `steps` steps in a row falls asleep: it
 // is no longer integrated, and contacts between two sleeping particles are
@@ -33,7 +33,7 @@
 // directional torques Tr acts, bringing the spin component along -Tr to
 // zero at most, never past it. So the torque never exceeds its limit, never
 // reverses the rolling, and a resting heap comes to rest instead of
-// jittering (SPEC §2).
+// jittering (doc/theory.md §2).
 //
 // The neighbour list is a Verlet list of pairs whose gap is below the sum
 // of the two particles' reaches a_i + a_j, found with a cell list; it holds
@@ -47,7 +47,7 @@
 // reachHorizonSteps dt (50 unless set): it reaches |v| H + skin/2, at most one cell, and
 // searches as many cells as that needs. A falling stream, or a particle
 // thrown off the bed, then forces a rebuild about every reachHorizonSteps
-// steps rather than every skin/(2 |v| dt) steps (SPEC §7), at the price of
+// steps rather than every skin/(2 |v| dt) steps (doc/theory.md §7), at the price of
 // a few more listed pairs for the few fast particles. Their ghosts are made
 // within 2 rMax + 2 ai of a periodic face, so a fast particle crossing the
 // face meets the particles beyond it through its ghost.

@@ -1,4 +1,4 @@
-// Time-step limits of the DEM (SPEC §2).
+// Time-step limits of the DEM (doc/theory.md §2).
 //
 //   Rayleigh time  T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766)
 //   Hertz contact time at impact speed v:

@@ -1,7 +1,7 @@
 // Normal impact against Hertz theory (REFERENCES.md, DEM):
 //   contact time t_c = 2.868 (m*^2/(R* E*^2 v0))^(1/5)
 //   maximum overlap  d_max = (15 m* v0^2/(16 E* sqrt(R*)))^(2/5)
-// and the achieved restitution equal to the set one (SPEC §2: the normal
+// and the achieved restitution equal to the set one (doc/theory.md §2: the normal
 // force is clamped at zero, the damping calibrated for it).
 #include "RestitutionCalibration.H"
 #include "TestScenes.H"
@@ -115,7 +115,7 @@ TEST(RestitutionCalibration, clampedContactReboundsAtTheSetValue)
 
 TEST(RestitutionCalibration, textbookBetaWithClampReboundsTooFast)
 {
-    // SPEC §2: clamped at zero, the textbook beta gives about 0.55 for 0.5
+    // doc/theory.md §2: clamped at zero, the textbook beta gives about 0.55 for 0.5
     // and about 0.40 for 0.3.
     EXPECT_NEAR(hertzRestitution(textbookDampingBeta(0.5), true), 0.55, 0.02);
     EXPECT_NEAR(hertzRestitution(textbookDampingBeta(0.3), true), 0.40, 0.02);

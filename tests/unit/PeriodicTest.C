@@ -1,4 +1,4 @@
-// Periodic boundaries (SPEC §6): a particle crossing the cyclic faces of a
+// Periodic boundaries (doc/theory.md §6): a particle crossing the cyclic faces of a
 // sector keeps its speed and angular momentum about the axis; contacts
 // across the faces give the same collision as inside the sector, springs
 // included; the axis region loses nothing; with e = 1 and no friction a

@@ -1,4 +1,4 @@
-// Insertion, sinks and the mass ledger, restart, and a poured heap (SPEC
+// Insertion, sinks and the mass ledger, restart, and a poured heap (doc/theory.md
 // §6; issue: insertion reaches its target mass flow within 1% over 2 s, the
 // ledger is exact, restart is bitwise, a poured heap comes to rest and
 // stays at rest).

@@ -1,4 +1,4 @@
-// Small builders shared by the unit tests: the SPEC §2 DRI and steel
+// Small builders shared by the unit tests: the doc/theory.md §2 DRI and steel
 // materials, and systems of a few particles.
 #pragma once
 
@@ -53,7 +53,7 @@ inline double effectiveYoungs(const Material& a, const Material& b)
             + (1 - b.poissonRatio*b.poissonRatio)/b.youngsModulus());
 }
 
-// Rayleigh time of a sphere of radius r of material m (SPEC §2).
+// Rayleigh time of a sphere of radius r of material m (doc/theory.md §2).
 inline double rayleighTime(const Material& m, double r)
 {
     return M_PI*r*std::sqrt(m.density/m.shearModulus)

@@ -2,7 +2,7 @@
   burdenFoam: burdenFoam
 
 Description
-    Coupled unresolved CFD-DEM solver (SPEC §1, §3): the volume-averaged
+    Coupled unresolved CFD-DEM solver (doc/theory.md §1, §3): the volume-averaged
     Navier-Stokes equations (VANS) of an incompressible gas (laminar by
     default, OpenFOAM's turbulence models selectable) with a void fraction
     field, and the in-tree DEM (constant/demProperties,

@@ -2,7 +2,7 @@
   burdenFoam: flapGeometry
 
 Description
-    Writes the walls of the one-eighth melter-gasifier scene (SPEC section 4)
+    Writes the walls of the one-eighth melter-gasifier scene (doc/theory.md §4)
     as ASCII STL, from one dictionary (system/flapGeometryDict, or -dict
     FILE):
 

@@ -2,7 +2,7 @@
   burdenFoam: dragModel
 
 Description
-    Gas-particle drag on one sphere of an unresolved CFD-DEM (SPEC §3),
+    Gas-particle drag on one sphere of an unresolved CFD-DEM (doc/theory.md §3),
     run-time selectable (couplingProperties: dragModel <name>;).
 
     Convention, for every model: the drag on particle i is
