@@ -11,6 +11,9 @@
 #       the command must exit 0 and its log name every word.
 #   refusalSummary <name>
 #       prints "N passed, N failed" and returns non-zero on a failure.
+#   replaceOnce <file> <old> <new>
+#       replaces the first <old> in <file> by <new>; a test setup error
+#       (exit 1) if <old> is not there.
 #------------------------------------------------------------------------------
 
 refusalPassed=0
@@ -72,4 +75,15 @@ expectAccepted() { _refusalExpect accepted "$@"; }
 refusalSummary() {
     echo "$1: $refusalPassed passed, $refusalFailed failed"
     [ "$refusalFailed" -eq 0 ]
+}
+
+replaceOnce() {
+    /usr/bin/python3 - "$@" <<'PYEOF'
+import sys
+path, old, new = sys.argv[1:]
+text = open(path).read()
+if old not in text:
+    sys.exit(f"test setup: '{old}' not in {path}")
+open(path, "w").write(text.replace(old, new, 1))
+PYEOF
 }
