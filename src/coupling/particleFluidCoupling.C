@@ -10,46 +10,46 @@
 namespace Foam
 {
 
+const Enum<particleFluidCoupling::momentumModel>
+particleFluidCoupling::momentumModelNames
+({
+    {momentumModel::A, "A"},
+    {momentumModel::B, "B"},
+});
+
+const Enum<particleFluidCoupling::gasVelocityScheme>
+particleFluidCoupling::gasVelocityNames
+({
+    {gasVelocityScheme::cell, "cell"},
+    {gasVelocityScheme::cellPoint, "cellPoint"},
+});
+
 namespace
 {
 
-// Satellite points of the divided scheme, in units of the radius: the
-// centre, then 14 directions (6 axes, 8 diagonals) at the middle radius
-// (by volume) of each of two shells; 29 parts of equal volume.
-const int nSatellites = 29;
-
-std::vector<dem::Vec3> unitSatellites()
+// The enumeration value named by entry key of dict (default deflt), or a
+// stop naming the entry and the allowed names.
+template<class EnumType>
+EnumType selected
+(
+    const Enum<EnumType>& names,
+    const word& key,
+    const dictionary& dict,
+    EnumType deflt
+)
 {
-    std::vector<dem::Vec3> directions;
-    for (int d = 0; d < 3; ++d)
+    if (!dict.found(key))
     {
-        for (const double sign : {-1.0, 1.0})
-        {
-            dem::Vec3 e = dem::Vec3::Zero();
-            e[d] = sign;
-            directions.push_back(e);
-        }
+        return deflt;
     }
-    for (const double x : {-1.0, 1.0})
+    const word name(dict.get<word>(key));
+    if (!names.found(name))
     {
-        for (const double y : {-1.0, 1.0})
-        {
-            for (const double z : {-1.0, 1.0})
-            {
-                directions.push_back(dem::Vec3(x, y, z).normalized());
-            }
-        }
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << name << " is not one of "
+            << names.names() << exit(FatalIOError);
     }
-    std::vector<dem::Vec3> points{dem::Vec3::Zero()};
-    for (const double shellMiddle : {8.0/29, 22.0/29})
-    {
-        const double r = std::cbrt(shellMiddle);
-        for (const dem::Vec3& e : directions)
-        {
-            points.push_back(r*e);
-        }
-    }
-    return points;
+    return names[name];
 }
 
 dem::Vec3 toVec3(const vector& v)
@@ -82,18 +82,18 @@ particleFluidCoupling::particleFluidCoupling
     const fvMesh& mesh,
     const dictionary& couplingDict,
     scalar rho,
-    scalar nu
+    scalar nu,
+    const dem::System& dem
 )
 :
     mesh_(mesh),
     rho_(rho),
-    scheme_(voidageScheme::centre),
-    smoothingPasses_(0),
     minVoidage_(0.3),
     model_(momentumModel::B),
     gasVelocity_(gasVelocityScheme::cell),
     drag_(dragModel::New(couplingDict, rho, rho*nu)),
     search_(mesh),
+    scheme_(voidageScheme::New(mesh, search_, couplingDict.subDict("voidage"), dem)),
     cells_(search_),
     voidage_
     (
@@ -148,50 +148,19 @@ particleFluidCoupling::particleFluidCoupling
 
 void particleFluidCoupling::readSettings(const dictionary& dict)
 {
-    const word model = dict.getOrDefault<word>("momentumModel", "B");
-    if (model == "A")
+    model_ = selected
+    (
+        momentumModelNames, "momentumModel", dict, momentumModel::B
+    );
+    gasVelocity_ = selected
+    (
+        gasVelocityNames, "gasVelocity", dict, gasVelocityScheme::cell
+    );
+    if (gasVelocity_ == gasVelocityScheme::cellPoint)
     {
-        model_ = momentumModel::A;
-    }
-    else if (model != "B")
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'momentumModel' = " << model
-            << " is not one of (A B)" << exit(FatalIOError);
-    }
-
-    const word gasVelocity = dict.getOrDefault<word>("gasVelocity", "cell");
-    if (gasVelocity == "cellPoint")
-    {
-        gasVelocity_ = gasVelocityScheme::cellPoint;
         cellPoint_.reset(new cellPointInterpolator(mesh_));
     }
-    else if (gasVelocity != "cell")
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'gasVelocity' = " << gasVelocity
-            << " is not one of (cell cellPoint)" << exit(FatalIOError);
-    }
-
     const dictionary& v = dict.subDict("voidage");
-    const word scheme = v.get<word>("scheme");
-    if (scheme == "divided")
-    {
-        scheme_ = voidageScheme::divided;
-    }
-    else if (scheme != "centre")
-    {
-        FatalIOErrorInFunction(v)
-            << "entry 'scheme' = " << scheme
-            << " is not one of (centre divided)" << exit(FatalIOError);
-    }
-    smoothingPasses_ = v.getOrDefault<label>("smoothingPasses", 0);
-    if (smoothingPasses_ < 0 || smoothingPasses_ > 100)
-    {
-        FatalIOErrorInFunction(v)
-            << "entry 'smoothingPasses' = " << smoothingPasses_
-            << " is outside [0, 100]" << exit(FatalIOError);
-    }
     minVoidage_ = v.getOrDefault<scalar>("minimum", 0.3);
     if (!(minVoidage_ > 0 && minVoidage_ < 1))      // (nan fails too)
     {
@@ -200,26 +169,23 @@ void particleFluidCoupling::readSettings(const dictionary& dict)
             << " is outside (0, 1) (lower clamp of the void fraction)"
             << exit(FatalIOError);
     }
-    Info<< "Coupling: voidage scheme " << scheme << ", "
-        << smoothingPasses_ << " smoothing passes, minimum " << minVoidage_
-        << ", momentum model " << model << ", gas velocity at the particles "
-        << gasVelocity << endl;
+    Info<< "Coupling: voidage scheme ";
+    scheme_->describe(Info);
+    Info<< ", minimum " << minVoidage_ << ", momentum model "
+        << momentumModelNames[model_] << ", gas velocity at the particles "
+        << gasVelocityNames[gasVelocity_] << endl;
 }
 
 
 void particleFluidCoupling::locate(const dem::System& dem)
 {
-    static const std::vector<dem::Vec3> satellites = unitSatellites();
-
     const dem::ParticleStore& p = dem.particles();
     const dem::PeriodicBoundary& periodic = dem.periodic();
     const std::size_t n = p.nLocal;
 
     pairStart_.assign(1, 0);
     pairStart_.reserve(n + 1);
-    pairCell_.clear();
-    pairWeight_.clear();
-    pairRotation_.clear();
+    pairs_.clear();
     if (cellPoint_)
     {
         centrePoint_.resize(n);
@@ -231,10 +197,6 @@ void particleFluidCoupling::locate(const dem::System& dem)
     smallestCell_ = GREAT;
     const scalarField& cellVolume = mesh_.V();
 
-    // Satellites per cell of one particle (few cells: a short list)
-    std::vector<std::pair<label, int>> counts;
-    std::vector<Eigen::Matrix3d> countRotation;
-
     for (std::size_t i = 0; i < n; ++i)
     {
         Eigen::Matrix3d rotation;
@@ -244,7 +206,7 @@ void particleFluidCoupling::locate(const dem::System& dem)
         if (celli < 0)
         {
             nOutside_ += celli == -1;
-            pairStart_.push_back(label(pairCell_.size()));
+            pairStart_.push_back(pairs_.size());
             continue;
         }
         ++nMapped_;
@@ -260,49 +222,11 @@ void particleFluidCoupling::locate(const dem::System& dem)
             smallestCell_ = min(smallestCell_, cellSize);
         }
 
-        if (scheme_ == voidageScheme::centre)
-        {
-            pairCell_.push_back(celli);
-            pairWeight_.push_back(1);
-            pairRotation_.push_back(rotation);
-        }
-        else
-        {
-            counts.clear();
-            countRotation.clear();
-            for (const dem::Vec3& s : satellites)
-            {
-                Eigen::Matrix3d satelliteRotation;
-                const dem::Vec3 xs = periodic.wrappedPoint
-                (
-                    p.position[i] + p.radius[i]*s, satelliteRotation
-                );
-                label cells = findCellFrom(search_, toVector(xs), celli);
-                if (cells < 0)
-                {
-                    cells = celli;
-                    satelliteRotation = rotation;
-                }
-                std::size_t k = 0;
-                while (k < counts.size() && counts[k].first != cells)
-                {
-                    ++k;
-                }
-                if (k == counts.size())
-                {
-                    counts.push_back({cells, 0});
-                    countRotation.push_back(satelliteRotation);
-                }
-                ++counts[k].second;
-            }
-            for (std::size_t k = 0; k < counts.size(); ++k)
-            {
-                pairCell_.push_back(counts[k].first);
-                pairWeight_.push_back(scalar(counts[k].second)/nSatellites);
-                pairRotation_.push_back(countRotation[k]);
-            }
-        }
-        pairStart_.push_back(label(pairCell_.size()));
+        scheme_->addWeights
+        (
+            periodic, p.position[i], p.radius[i], celli, rotation, pairs_
+        );
+        pairStart_.push_back(pairs_.size());
     }
     cells_.endPass();
     reduce(nMapped_, sumOp<label>());
@@ -323,63 +247,6 @@ void particleFluidCoupling::locate(const dem::System& dem)
             << " and smoothing, or coarser cells. (Warned once; the log"
             << " counts them.)" << endl;
         warnedLarger_ = true;
-    }
-}
-
-
-void particleFluidCoupling::smooth(scalarField& alpha) const
-{
-    if (smoothingPasses_ == 0)
-    {
-        return;
-    }
-    const scalarField& volume = mesh_.V();
-    const labelUList& owner = mesh_.owner();
-    const labelUList& neighbour = mesh_.neighbour();
-    const cellList& cells = mesh_.cells();
-
-    // A face passes solid at the capacity of the smaller of its two cells'
-    // shares, V/(2 nFaces). A coupled boundary face (cyclic, processor)
-    // is seen from both sides, each side taking its own share of the same
-    // exchange, so the solid moved balances across processors too.
-    scalarField share(volume.size());
-    forAll(share, celli)
-    {
-        share[celli] = volume[celli]/(2*cells[celli].size());
-    }
-    const label nInternal = mesh_.nInternalFaces();
-    scalarList neighbourShare;
-    syncTools::swapBoundaryCellList(mesh_, share, neighbourShare);
-
-    for (label pass = 0; pass < smoothingPasses_; ++pass)
-    {
-        scalarField solidChange(alpha.size(), Zero);
-        forAll(neighbour, facei)
-        {
-            const label a = owner[facei], b = neighbour[facei];
-            const scalar moved =
-                min(share[a], share[b])*(alpha[b] - alpha[a]);
-            solidChange[a] += moved;
-            solidChange[b] -= moved;
-        }
-        scalarList neighbourAlpha;
-        syncTools::swapBoundaryCellList(mesh_, alpha, neighbourAlpha);
-        for (const polyPatch& patch : mesh_.boundaryMesh())
-        {
-            if (!patch.coupled())
-            {
-                continue;
-            }
-            const labelUList& faceCells = patch.faceCells();
-            forAll(faceCells, k)
-            {
-                const label a = faceCells[k];
-                const label bFace = patch.start() + k - nInternal;
-                solidChange[a] += min(share[a], neighbourShare[bFace])
-                   *(neighbourAlpha[bFace] - alpha[a]);
-            }
-        }
-        alpha += solidChange/volume;
     }
 }
 
@@ -410,15 +277,19 @@ void particleFluidCoupling::map
         }
         for (label k = pairStart_[i]; k < pairStart_[i + 1]; ++k)
         {
-            solid[pairCell_[k]] += pairWeight_[k]*particleVolume[i];
+            solid[pairs_.cell[k]] += pairs_.weight[k]*particleVolume[i];
         }
     }
 
     reduce(particleVolume_, sumOp<scalar>());
-    const scalarField alphaMapped(solid/volume);
-    scalarField alpha(alphaMapped);
+    scalarField alpha(solid/volume);
     pressureVoidage_.primitiveFieldRef() = 1 - alpha;
-    smooth(alpha);
+    scheme_->average(alpha);
+    // The solid fraction the gas's pressure term sees (voidageScheme.H)
+    const scalarField pressureSolid
+    (
+        scheme_->averagedPressure() ? alpha : scalarField(solid/volume)
+    );
     solidVolumeError_ = particleVolume_ > 0
       ? mag(gSum(alpha*volume) - particleVolume_)/particleVolume_
       : 0;
@@ -460,32 +331,32 @@ void particleFluidCoupling::map
     }
     lowestVoidage_ = min(lowestVoidage_, minUnclampedVoidage_);
     voidage_.correctBoundaryConditions();
-    if (model_ == momentumModel::A)
+    if (model_ == momentumModel::A || scheme_->averagedPressure())
     {
         pressureVoidage_.primitiveFieldRef() = eps;
     }
     else
     {
-        // Model B's factor is the unsmoothed mapped voidage (exact
+        // Model B's factor is the unaveraged mapped voidage (exact
         // reaction of the pressure-gradient force); clamped like eps.
         pressureVoidage_.primitiveFieldRef() =
             max(pressureVoidage_.primitiveField(), minVoidage_);
     }
     pressureVoidage_.correctBoundaryConditions();
 
-    // Where the mapped voidage is clamped, the gas's pressure term sees the
-    // solid fraction 1 - minimum, not the mapped solid/V_c: its particles
-    // feel the pressure-gradient force of the solid volume (1 - minimum)
-    // V_c the gas sees, shared by volume, so that the two phases exchange
-    // equal and opposite forces in every cell, clamped or not.
+    // Where the pressure term's voidage is clamped, the gas sees the solid
+    // fraction 1 - minimum, not pressureSolid: its particles feel the
+    // pressure-gradient force of the solid volume (1 - minimum) V_c the gas
+    // sees, shared by volume, so that the two phases exchange equal and
+    // opposite forces, clamped or not.
     pressureForceFraction_ = 1;
     nPressureClamped_ = 0;
     forAll(solid, celli)
     {
-        if (1 - alphaMapped[celli] < minVoidage_)
+        if (1 - pressureSolid[celli] < minVoidage_)
         {
             pressureForceFraction_[celli] =
-                (1 - minVoidage_)*volume[celli]/solid[celli];
+                (1 - minVoidage_)/pressureSolid[celli];
             ++nPressureClamped_;
         }
     }
@@ -518,10 +389,10 @@ void particleFluidCoupling::map
         scalar epsAt = 0;
         for (label k = begin; k < end; ++k)
         {
-            const label c = pairCell_[k];
-            gasVelocity += pairWeight_[k]
-               *(pairRotation_[k].transpose()*toVec3(Uc[c]));
-            epsAt += pairWeight_[k]*eps[c];
+            const label c = pairs_.cell[k];
+            gasVelocity += pairs_.weight[k]
+               *(pairs_.rotation[k].transpose()*toVec3(Uc[c]));
+            epsAt += pairs_.weight[k]*eps[c];
         }
         if (pointU.valid())
         {
@@ -529,11 +400,11 @@ void particleFluidCoupling::map
             // only one; for the divided scheme the centre is satellite 0),
             // its wrapped point in that pair's frame.
             const dem::Vec3 interpolated =
-                pairRotation_[begin].transpose()*toVec3
+                pairs_.rotation[begin].transpose()*toVec3
                 (
                     cellPoint_->interpolate
                     (
-                        Uc, pointU().primitiveField(), pairCell_[begin],
+                        Uc, pointU().primitiveField(), pairs_.cell[begin],
                         toVector(centrePoint_[i])
                     )
                 );
@@ -549,13 +420,13 @@ void particleFluidCoupling::map
         }
         for (label k = begin; k < end; ++k)
         {
-            const label c = pairCell_[k];
-            const vector v = toVector(pairRotation_[k]*p.velocity[i]);
+            const label c = pairs_.cell[k];
+            const vector v = toVector(pairs_.rotation[k]*p.velocity[i]);
             const vector offset =
-                toVector(pairRotation_[k]*velocityOffset_[i]);
-            coefficient[c] += pairWeight_[k]*K;
-            explicitForce[c] += pairWeight_[k]*K*(v - offset);
-            particleVelocity[c] += pairWeight_[k]*particleVolume[i]*v;
+                toVector(pairs_.rotation[k]*velocityOffset_[i]);
+            coefficient[c] += pairs_.weight[k]*K;
+            explicitForce[c] += pairs_.weight[k]*K*(v - offset);
+            particleVelocity[c] += pairs_.weight[k]*particleVolume[i]*v;
         }
     }
     // The same on every processor: it sets the checks of the CFD step.
@@ -603,12 +474,17 @@ void particleFluidCoupling::setParticleForces
     const vectorField& Uc = U.primitiveField();
     const vectorField& gradPc = gradP.primitiveField();
 
+    // The pressure gradient the particles feel: s_c grad(p)_c (s_c the
+    // pressureForceFraction), averaged when the gas's pressure term uses
+    // the averaged voidage (voidageScheme.H)
+    vectorField felt(pressureForceFraction_*gradPc);
+    scheme_->averagePressureGradient(felt);
+
     // Particles' side: the share of each cell, w_ic (K_i (U_c + o_i - v_i) -
-    // s_c V_i rho grad(p)_c) in the cell's frame (v_i turned into it; s_c
-    // the pressureForceFraction), is what that cell's gas gives; the
-    // particle gets the shares turned back into its own frame. (Across a
-    // rotational cyclic face the frames differ, and only the shares
-    // balance term by term.)
+    // V_i rho felt_c) in the cell's frame (v_i turned into it), is what that
+    // cell's gas gives; the particle gets the shares turned back into its
+    // own frame. (Across a rotational cyclic face the frames differ, and
+    // only the shares balance term by term.)
     vectorField toParticles(mesh_.nCells(), Zero);
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -617,16 +493,16 @@ void particleFluidCoupling::setParticleForces
         dem::Vec3 force = dem::Vec3::Zero();
         for (label k = pairStart_[i]; k < pairStart_[i + 1]; ++k)
         {
-            const label c = pairCell_[k];
-            const Eigen::Matrix3d& toCell = pairRotation_[k];
-            const dem::Vec3 share = pairWeight_[k]
+            const label c = pairs_.cell[k];
+            const Eigen::Matrix3d& toCell = pairs_.rotation[k];
+            const dem::Vec3 share = pairs_.weight[k]
                *(
                     particleK_[i]
                    *(
                         toVec3(Uc[c])
                       + toCell*(velocityOffset_[i] - p.velocity[i])
                     )
-                  - pressureForceFraction_[c]*volume*rho_*toVec3(gradPc[c])
+                  - volume*rho_*toVec3(felt[c])
                 );
             toParticles[c] += toVector(share);
             force += toCell.transpose()*share;
@@ -680,8 +556,18 @@ void particleFluidCoupling::report(Ostream& os) const
         << " N (over the next step), to gas " << momentumToGas_
         << " N, imbalance "
         << (scale > 0 ? mag(momentumToParticles_ + momentumToGas_)/scale : 0)
-        << " (|sum of the two| over the larger), worst cell "
-        << worstCellImbalance_ << " (over the largest cell's rate)" << endl;
+        << " (relative: |sum of the two| over the larger), ";
+    if (scheme_->averagedPressure())
+    {
+        os  << "cell by cell the drag only (the pressure-gradient force is"
+            << " averaged, balanced over the mesh)";
+    }
+    else
+    {
+        os  << "worst cell " << worstCellImbalance_
+            << " (relative: over the largest cell's rate)";
+    }
+    os  << endl;
 }
 
 void particleFluidCoupling::summary(Ostream& os) const

@@ -16,28 +16,16 @@ Description
     boundary must be the mesh's cyclic patches (same axis, sectors or box).
     A particle whose centre is outside the mesh is not mapped (counted).
 
-    Void fraction eps (couplingProperties voidage { scheme; ... }):
-      - centre: the particle volume goes to the cell of its centre
-        (particle-in-cell);
-      - divided: the sphere is cut into 29 parts of equal volume (a centre
-        ball of radius R (1/29)^(1/3), and two shells, each split into 14
-        parts along the 6 axis and 8 diagonal directions); each part
-        counts in the cell of its satellite point (the centre, and the 14
-        directions at radii R (8/29)^(1/3) and R (22/29)^(1/3), the
-        middles of the shells by volume). A satellite outside the mesh
-        (beyond a wall) counts in the centre's cell.
-    So the mapped solid volume of each cell is sum_i w_ic V_i with weights
-    w_ic >= 0 summing to 1 over the cells of particle i, and
-    sum_c (1 - eps_c) V_c equals the volume of the particles in the mesh.
-    smoothingPasses n: n passes of a conservative averaging of the solid
-    fraction alpha = 1 - eps between face neighbours (cyclic ones too):
-    across face f of cells P, N the volume m_f (alpha_N - alpha_P), m_f =
-    min(V_P/(2 F_P), V_N/(2 F_N)) with F the number of faces of a cell,
-    moves from N to P; each pass keeps sum alpha V (to round-off) and keeps
-    alpha between its neighbours' extremes. Finally eps >= minimum (lower
-    clamp); the clamped cells and the solid volume so removed are logged,
-    with a warning the first time a mapping clamps (and a summary of all
-    mappings at the end, summary()).
+    Void fraction eps (couplingProperties voidage { scheme <name>; ...;
+    minimum; }): the run-time selected voidageScheme (voidageScheme.H:
+    centre, divided, diffusion) deposits each particle's volume in cells
+    with weights w_ic >= 0 summing to 1 over the cells of particle i, so the
+    mapped solid volume of each cell is sum_i w_ic V_i and sum_c (1 - eps_c)
+    V_c equals the volume of the particles in the mesh; then averages the
+    solid fraction alpha = 1 - eps (volume kept to round-off). Finally eps
+    >= minimum (lower clamp); the clamped cells and the solid volume so
+    removed are logged, with a warning the first time a mapping clamps (and
+    a summary of all mappings at the end, summary()).
 
     Cell size: a particle larger than its cell (diameter above the cube
     root of the cell volume) makes that cell's void fraction no local
@@ -51,10 +39,12 @@ Description
         f_i = K_i (u_f,i - v_i) - V_i grad(p)_i
 
     K_i from the drag model (dragModel.H, at the particle's eps_i and slip
-    |u_f,i - v_i|), u_f,i = sum_c w_ic U_c, eps_i = sum_c w_ic eps_c and
-    grad(p)_i = sum_c w_ic grad(p)_c (grad(p) given by the solver:
-    seriesPressureGradient.H): the gas seen by a particle is the
-    weight-average of the cells its volume went to. The gas gets, per cell,
+    |u_f,i - v_i|), u_f,i = sum_c w_ic U_c, eps_i = sum_c w_ic eps_c (the
+    averaged void fraction) and grad(p)_i = sum_c w_ic grad(p)_c (grad(p)
+    given by the solver: seriesPressureGradient.H; for a scheme with
+    averagedPressure(), diffusion, the averaged G(grad p) and eps_m = eps,
+    voidageScheme.H): the gas seen by a particle is the weight-average of
+    the cells its volume went to. The gas gets, per cell,
     the reaction of the drag, implicit in its own velocity U_c:
 
         S_c = (sum_i w_ic K_i v_i)/V_c - (sum_i w_ic K_i)/V_c U_c
@@ -108,6 +98,8 @@ SourceFiles
 #include "cellLocation.H"
 #include "dragModel.H"
 #include "cellPointInterpolator.H"
+#include "voidageScheme.H"
+#include "Enum.H"
 
 #include "System.H"
 
@@ -120,9 +112,11 @@ class particleFluidCoupling
 {
 public:
 
-    enum class voidageScheme { centre, divided };
     enum class momentumModel { A, B };
+    static const Enum<momentumModel> momentumModelNames;
+
     enum class gasVelocityScheme { cell, cellPoint };
+    static const Enum<gasVelocityScheme> gasVelocityNames;
 
 private:
 
@@ -131,26 +125,23 @@ private:
     //- Gas density [kg/m^3]
     const scalar rho_;
 
-    voidageScheme scheme_;
-    label smoothingPasses_;
     scalar minVoidage_;
     momentumModel model_;
     gasVelocityScheme gasVelocity_;
     autoPtr<dragModel> drag_;
 
     meshSearch search_;
+    autoPtr<voidageScheme> scheme_;
 
     //- Cell of each particle (by id) at the last mapping: the search seed
     particleCellTracker cells_;
 
     // Of the last mapping, per local particle in the DEM's order then:
-    // its weights w_ic as pairs [pairStart_[i], pairStart_[i+1]) of
-    // (pairCell_, pairWeight_, pairRotation_), the rotation turning the
-    // particle's vectors into the cell's frame (periodic images).
+    // its weights w_ic as entries [pairStart_[i], pairStart_[i+1]) of
+    // pairs_ (cell, weight, the rotation turning the particle's vectors
+    // into the cell's frame for periodic images).
     std::vector<label> pairStart_;
-    std::vector<label> pairCell_;
-    std::vector<scalar> pairWeight_;
-    std::vector<Eigen::Matrix3d> pairRotation_;
+    particleWeights pairs_;
     std::vector<scalar> particleK_;
 
     // Per local particle the interpolated minus the cell-weighted gas
@@ -200,7 +191,6 @@ private:
     scalarField pressureForceFraction_;
 
     void locate(const dem::System& dem);
-    void smooth(scalarField& alpha) const;
     void readSettings(const dictionary& dict);
 
 public:
@@ -210,7 +200,8 @@ public:
         const fvMesh& mesh,
         const dictionary& couplingDict,
         scalar rho,
-        scalar nu
+        scalar nu,
+        const dem::System& dem
     );
 
     //- Maps the particles: eps, pressureVoidage, dragCoefficient,

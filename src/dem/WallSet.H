@@ -36,6 +36,10 @@ public:
         return meshes_[entries_[wall].index];
     }
     Kind kind(int wall) const { return entries_[wall].kind; }
+    const PlaneWall& plane(int wall) const
+    {
+        return planes_[entries_[wall].index];
+    }
 
     // Material of a wall; `likeParticle` (-1) makes the wall meet each
     // particle with the particle's own material, as another particle would.

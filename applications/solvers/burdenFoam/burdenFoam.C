@@ -79,7 +79,7 @@ Description
     couplingProperties: gas, holdParticles (true: the DEM is not advanced,
     the particles stay where they start: fixed beds), dragModel,
     momentumModel, gasVelocity cell|cellPoint, voidage { scheme
-    centre|divided; smoothingPasses; minimum; } (particleFluidCoupling.H).
+    centre|divided|diffusion; its entries; minimum; } (voidageScheme.H).
     transportProperties: transportModel Newtonian, rho, nu.
     turbulenceProperties: simulationType laminar | RAS | LES.
 
@@ -224,14 +224,6 @@ int main(int argc, char *argv[])
             "momentumModel", "gasVelocity", "voidage"
         }
     );
-    if (couplingProperties.found("voidage"))
-    {
-        checkKeywords
-        (
-            couplingProperties.subDict("voidage"),
-            {"scheme", "smoothingPasses", "minimum"}
-        );
-    }
     const bool gas = couplingProperties.get<bool>("gas");
 
     if (!gas)

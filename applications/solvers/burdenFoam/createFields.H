@@ -99,7 +99,8 @@ volScalarField p
 
 particleFluidCoupling coupling
 (
-    mesh, couplingProperties, rho.value(), nu.value()
+    mesh, couplingProperties, rho.value(), nu.value(),
+    dem.simulation().system()
 );
 // The mapping of the written time's step, with the gas velocity before
 // that step's solve (U_0 on a restart; U at the start of a run)

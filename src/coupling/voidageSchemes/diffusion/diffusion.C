@@ -1,0 +1,284 @@
+#include "diffusion.H"
+#include "addToRunTimeSelectionTable.H"
+#include "entryChecks.H"
+#include "divided.H"
+#include "laplacianScheme.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
+#include "IStringStream.H"
+
+namespace Foam
+{
+namespace voidageSchemes
+{
+
+defineTypeNameAndDebug(diffusion, 0);
+addToRunTimeSelectionTable(voidageScheme, diffusion, dictionary);
+
+
+diffusion::diffusion
+(
+    const fvMesh& mesh,
+    const meshSearch& search,
+    const dictionary& dict,
+    const dem::System& dem
+)
+:
+    voidageScheme(mesh, search, 0),
+    dividedDeposit_(true),
+    length_(0),
+    verticalLength_(0),
+    steps_(2),
+    diffusivity_
+    (
+        IOobject
+        (
+            "voidageDiffusivity",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensionedScalar(dimArea, Zero)
+    ),
+    nBarrierFaces_(0)
+{
+    checkKeywords
+    (
+        dict,
+        {"scheme", "deposit", "length", "verticalLength", "steps", "minimum"}
+    );
+    const word deposit = dict.getOrDefault<word>("deposit", "divided");
+    if (deposit != "divided" && deposit != "centre")
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'deposit' = " << deposit << " is not one of"
+            << " (centre divided)" << exit(FatalIOError);
+    }
+    dividedDeposit_ = deposit == "divided";
+    const scalar meshSize = mag(mesh.bounds().span());
+    const char* range = "(0, the mesh's diagonal]";
+    length_ = scalarInRange(dict, "length", 0, meshSize, range, true);
+    verticalLength_ = dict.found("verticalLength")
+      ? scalarInRange(dict, "verticalLength", 0, meshSize, range, true)
+      : length_;
+    steps_ = dict.getOrDefault<label>("steps", 2);
+    if (steps_ < 1 || steps_ > 20)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'steps' = " << steps_ << " is outside [1, 20]"
+            << " (implicit steps of the diffusion)" << exit(FatalIOError);
+    }
+    setDiffusivity(dem);
+}
+
+
+void diffusion::setDiffusivity(const dem::System& dem)
+{
+    // Vertical: along gravity (without gravity the z axis)
+    const dem::Vec3& g = dem.gravity();
+    const vector down = g.norm() > 0
+      ? vector(g.x(), g.y(), g.z())/g.norm()
+      : vector(0, 0, 1);
+    const scalar across = sqr(length_)/(2*steps_);
+    const scalar along = sqr(verticalLength_)/(2*steps_);
+
+    std::vector<const dem::PlaneWall*> planes;
+    const dem::WallSet& walls = dem.walls();
+    for (int w = 0; w < walls.size(); ++w)
+    {
+        if (walls.kind(w) == dem::WallSet::Kind::plane)
+        {
+            planes.push_back(&walls.plane(w));
+        }
+    }
+    auto side = [](const dem::PlaneWall& plane, const vector& x)
+    {
+        return (dem::Vec3(x.x(), x.y(), x.z()) - plane.point)
+            .dot(plane.normal);
+    };
+    // A face is closed when its owner's centre and the point beyond it (the
+    // neighbour's centre, or the face centre on a boundary) are on opposite
+    // sides of a plane wall, or the face lies in the plane.
+    auto crossesWall = [&](const vector& a, const vector& b)
+    {
+        for (const dem::PlaneWall* plane : planes)
+        {
+            const scalar da = side(*plane, a), db = side(*plane, b);
+            if (da*db < 0 || (db == 0 && da != 0))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+    auto faceValue = [&](const vector& area, bool closed)
+    {
+        if (closed)
+        {
+            ++nBarrierFaces_;
+            return scalar(0);
+        }
+        const scalar c2 = sqr((area/mag(area)) & down);
+        return across*(1 - c2) + along*c2;
+    };
+
+    const vectorField& C = mesh_.C().primitiveField();
+    const labelUList& owner = mesh_.owner();
+    const labelUList& neighbour = mesh_.neighbour();
+    scalarField& internal = diffusivity_.primitiveFieldRef();
+    forAll(internal, facei)
+    {
+        internal[facei] = faceValue
+        (
+            mesh_.Sf()[facei],
+            crossesWall(C[owner[facei]], C[neighbour[facei]])
+        );
+    }
+    forAll(diffusivity_.boundaryField(), patchi)
+    {
+        const fvPatch& patch = mesh_.boundary()[patchi];
+        fvsPatchScalarField& values =
+            diffusivity_.boundaryFieldRef()[patchi];
+        const labelUList& faceCells = patch.faceCells();
+        forAll(values, k)
+        {
+            values[k] = patch.coupled()
+              ? faceValue
+                (
+                    patch.Sf()[k],
+                    crossesWall(C[faceCells[k]], patch.Cf()[k])
+                )
+              : 0;
+        }
+    }
+    reduce(nBarrierFaces_, sumOp<label>());
+}
+
+
+template<class Type>
+void diffusion::diffuse
+(
+    GeometricField<Type, fvPatchField, volMesh>& field
+) const
+{
+    tmp<fv::laplacianScheme<Type, scalar>> laplacian
+    (
+        fv::laplacianScheme<Type, scalar>::New
+        (
+            mesh_, IStringStream("Gauss linear uncorrected")()
+        )
+    );
+    dictionary controls;
+    controls.add("solver", "PCG");
+    controls.add("preconditioner", "DIC");
+    controls.add("tolerance", 1e-13);
+    controls.add("relTol", 0);
+
+    // The solves are the filter's, not the gas's: not in the log
+    const int debug = SolverPerformance<Type>::debug;
+    SolverPerformance<Type>::debug = 0;
+    const scalarField& volume = mesh_.V();
+    for (label step = 0; step < steps_; ++step)
+    {
+        fvMatrix<Type> eqn(-laplacian.ref().fvmLaplacian(diffusivity_, field));
+        eqn.diag() += volume;
+        eqn.source() += volume*field.primitiveField();
+        eqn.solve(controls);
+    }
+    SolverPerformance<Type>::debug = debug;
+}
+
+
+void diffusion::addWeights
+(
+    const dem::PeriodicBoundary& periodic,
+    const dem::Vec3& position,
+    scalar radius,
+    label centreCell,
+    const Eigen::Matrix3d& centreRotation,
+    particleWeights& out
+) const
+{
+    if (dividedDeposit_)
+    {
+        addDividedWeights
+        (
+            search_, periodic, position, radius, centreCell,
+            centreRotation, out
+        );
+    }
+    else
+    {
+        out.add(centreCell, 1, centreRotation);
+    }
+}
+
+
+void diffusion::average(scalarField& alpha) const
+{
+    volScalarField field
+    (
+        IOobject
+        (
+            "voidageSolidFraction",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    field.primitiveFieldRef() = alpha;
+    field.correctBoundaryConditions();
+    const scalar before = gSum(alpha*mesh_.V());
+    diffuse(field);
+    alpha = field.primitiveField();
+    // Exact to round-off: the solve kept the volume to its tolerance
+    const scalar after = gSum(alpha*mesh_.V());
+    if (after > 0)
+    {
+        alpha *= before/after;
+    }
+}
+
+
+void diffusion::averagePressureGradient(vectorField& gradP) const
+{
+    volVectorField field
+    (
+        IOobject
+        (
+            "voidagePressureGradient",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedVector(dimless, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    );
+    field.primitiveFieldRef() = gradP;
+    field.correctBoundaryConditions();
+    diffuse(field);
+    gradP = field.primitiveField();
+}
+
+
+void diffusion::describe(Ostream& os) const
+{
+    os  << "diffusion (" << (dividedDeposit_ ? "divided" : "centre")
+        << " deposit) over length " << length_ << " m across gravity, "
+        << verticalLength_ << " m along it (" << steps_ << " implicit steps; "
+        << nBarrierFaces_ << " faces closed by DEM plane walls)";
+}
+
+} // End namespace voidageSchemes
+} // End namespace Foam
