@@ -33,6 +33,51 @@ Description
 namespace Foam
 {
 
+//- The cell holding location, walked to from seedCell across the faces
+//  the point lies beyond (each step to the neighbour across the face whose
+//  plane it is farthest outside of: a few steps to a nearby point); -1 when
+//  the walk meets a boundary face or does not settle.
+inline label walkToCell
+(
+    const polyMesh& mesh,
+    const point& location,
+    label celli
+)
+{
+    for (int step = 0; step < 64; ++step)
+    {
+        label exitFace = -1;
+        scalar farthest = 0;
+        for (const label facei : mesh.cells()[celli])
+        {
+            // The face area points out of the face's owner
+            const vector& area = mesh.faceAreas()[facei];
+            const scalar side = mesh.faceOwner()[facei] == celli ? 1 : -1;
+            const scalar beyond = side
+               *((location - mesh.faceCentres()[facei]) & area)/mag(area);
+            if (beyond > farthest)
+            {
+                farthest = beyond;
+                exitFace = facei;
+            }
+        }
+        if (exitFace < 0)
+        {
+            return celli;
+        }
+        if (!mesh.isInternalFace(exitFace))
+        {
+            return -1;
+        }
+        const label owner = mesh.faceOwner()[exitFace];
+        celli = owner == celli ? mesh.faceNeighbour()[exitFace] : owner;
+    }
+    return -1;
+}
+
+//- The cell holding location (-1: outside the mesh): walked to from the
+//  seed cell, else meshSearch's search from the seed, else its search of
+//  the whole mesh.
 inline label findCellFrom
 (
     const meshSearch& search,
@@ -42,6 +87,11 @@ inline label findCellFrom
 {
     if (seedCell >= 0)
     {
+        const label walked = walkToCell(search.mesh(), location, seedCell);
+        if (walked >= 0)
+        {
+            return walked;
+        }
         const label celli = search.findCell(location, seedCell);
         if (celli >= 0)
         {

@@ -15,6 +15,58 @@ namespace voidageSchemes
 defineTypeNameAndDebug(diffusion, 0);
 addToRunTimeSelectionTable(voidageScheme, diffusion, dictionary);
 
+const Enum<diffusion::depositKind> diffusion::depositNames
+({
+    {depositKind::layered, "layered"},
+    {depositKind::divided, "divided"},
+    {depositKind::centre, "centre"},
+});
+
+namespace
+{
+
+const int nSlabs = 7;
+
+// Volume fraction of the unit sphere below the plane at height s (the cap
+// volume pi (s + 1)^2 (2 - s)/3 over 4 pi/3)
+scalar fractionBelow(scalar s)
+{
+    return sqr(s + 1)*(2 - s)/4;
+}
+
+// The height below which the fraction f of the unit sphere lies
+scalar heightBelow(scalar f)
+{
+    scalar low = -1, high = 1;
+    for (int i = 0; i < 60; ++i)
+    {
+        const scalar mid = 0.5*(low + high);
+        (fractionBelow(mid) < f ? low : high) = mid;
+    }
+    return 0.5*(low + high);
+}
+
+// Centroid heights of nSlabs slabs of equal volume of the unit sphere:
+// int s (1 - s^2) ds / int (1 - s^2) ds over each slab
+std::vector<scalar> slabCentroids()
+{
+    std::vector<scalar> centroids;
+    for (int k = 0; k < nSlabs; ++k)
+    {
+        const scalar a = heightBelow(scalar(k)/nSlabs);
+        const scalar b = heightBelow(scalar(k + 1)/nSlabs);
+        auto moment = [](scalar s) { return sqr(s)/2 - sqr(sqr(s))/4; };
+        auto volume = [](scalar s) { return s - pow3(s)/3; };
+        centroids.push_back
+        (
+            (moment(b) - moment(a))/(volume(b) - volume(a))
+        );
+    }
+    return centroids;
+}
+
+} // namespace
+
 
 diffusion::diffusion
 (
@@ -25,7 +77,9 @@ diffusion::diffusion
 )
 :
     voidageScheme(mesh, search, 0),
-    dividedDeposit_(true),
+    deposit_(depositKind::layered),
+    down_(0, 0, 1),
+    slabCentroids_(slabCentroids()),
     length_(0),
     verticalLength_(0),
     steps_(2),
@@ -50,14 +104,19 @@ diffusion::diffusion
         dict,
         {"scheme", "deposit", "length", "verticalLength", "steps", "minimum"}
     );
-    const word deposit = dict.getOrDefault<word>("deposit", "divided");
-    if (deposit != "divided" && deposit != "centre")
+    const word deposit = dict.getOrDefault<word>("deposit", "layered");
+    if (!depositNames.found(deposit))
     {
         FatalIOErrorInFunction(dict)
-            << "entry 'deposit' = " << deposit << " is not one of"
-            << " (centre divided)" << exit(FatalIOError);
+            << "entry 'deposit' = " << deposit << " is not one of "
+            << depositNames.names() << exit(FatalIOError);
     }
-    dividedDeposit_ = deposit == "divided";
+    deposit_ = depositNames[deposit];
+    const dem::Vec3& g = dem.gravity();
+    if (g.norm() > 0)
+    {
+        down_ = vector(g.x(), g.y(), g.z())/g.norm();
+    }
     const scalar meshSize = mag(mesh.bounds().span());
     const char* range = "(0, the mesh's diagonal]";
     length_ = scalarInRange(dict, "length", 0, meshSize, range, true);
@@ -77,11 +136,6 @@ diffusion::diffusion
 
 void diffusion::setDiffusivity(const dem::System& dem)
 {
-    // Vertical: along gravity (without gravity the z axis)
-    const dem::Vec3& g = dem.gravity();
-    const vector down = g.norm() > 0
-      ? vector(g.x(), g.y(), g.z())/g.norm()
-      : vector(0, 0, 1);
     const scalar across = sqr(length_)/(2*steps_);
     const scalar along = sqr(verticalLength_)/(2*steps_);
 
@@ -121,7 +175,7 @@ void diffusion::setDiffusivity(const dem::System& dem)
             ++nBarrierFaces_;
             return scalar(0);
         }
-        const scalar c2 = sqr((area/mag(area)) & down);
+        const scalar c2 = sqr((area/mag(area)) & down_);
         return across*(1 - c2) + along*c2;
     };
 
@@ -174,7 +228,7 @@ void diffusion::diffuse
     dictionary controls;
     controls.add("solver", "PCG");
     controls.add("preconditioner", "DIC");
-    controls.add("tolerance", 1e-13);
+    controls.add("tolerance", 1e-10);
     controls.add("relTol", 0);
 
     // The solves are the filter's, not the gas's: not in the log
@@ -202,17 +256,47 @@ void diffusion::addWeights
     particleWeights& out
 ) const
 {
-    if (dividedDeposit_)
+    switch (deposit_)
     {
-        addDividedWeights
-        (
-            search_, periodic, position, radius, centreCell,
-            centreRotation, out
-        );
+        case depositKind::layered:
+            addLayeredWeights
+            (
+                periodic, position, radius, centreCell, centreRotation, out
+            );
+            break;
+        case depositKind::divided:
+            addDividedWeights
+            (
+                search_, periodic, position, radius, centreCell,
+                centreRotation, out
+            );
+            break;
+        case depositKind::centre:
+            out.add(centreCell, 1, centreRotation);
+            break;
     }
-    else
+}
+
+
+void diffusion::addLayeredWeights
+(
+    const dem::PeriodicBoundary& periodic,
+    const dem::Vec3& position,
+    scalar radius,
+    label centreCell,
+    const Eigen::Matrix3d& centreRotation,
+    particleWeights& out
+) const
+{
+    const label first = out.size();
+    const dem::Vec3 down(down_.x(), down_.y(), down_.z());
+    for (const scalar s : slabCentroids_)
     {
-        out.add(centreCell, 1, centreRotation);
+        out.addPart
+        (
+            search_, periodic, position + radius*s*down, 1.0/nSlabs,
+            centreCell, centreRotation, first
+        );
     }
 }
 
@@ -274,7 +358,7 @@ void diffusion::averagePressureGradient(vectorField& gradP) const
 
 void diffusion::describe(Ostream& os) const
 {
-    os  << "diffusion (" << (dividedDeposit_ ? "divided" : "centre")
+    os  << "diffusion (" << depositNames[deposit_]
         << " deposit) over length " << length_ << " m across gravity, "
         << verticalLength_ << " m along it (" << steps_ << " implicit steps; "
         << nBarrierFaces_ << " faces closed by DEM plane walls)";

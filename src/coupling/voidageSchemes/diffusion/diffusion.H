@@ -7,9 +7,16 @@ Description
     continuum-discrete solvers: theoretical formulation and a priori tests",
     Int. J. Multiphase Flow 77 (2015) 142-157; and Capecelatro and
     Desjardins, J. Comput. Phys. 238 (2013) 1-31, for the same filter in
-    CFD-DEM). The particles are deposited (deposit divided, the default, as
-    divided.H; or centre, one cell search per particle), then the mapped
-    solid fraction alpha_0 is diffused over a pseudo-time T = 1:
+    CFD-DEM). The particles are deposited (deposit:
+      - layered (the default): the sphere cut across gravity into 7 slabs
+        of equal volume, each in the cell of its centroid on the vertical
+        line through the centre (7 cell searches, exact in height to the
+        slab: what a stratified burden on cells thinner than its particles
+        needs; across, the diffusion spreads it);
+      - divided: as divided.H (29 searches);
+      - centre: the centre's cell (one search)),
+    then the mapped solid fraction alpha_0 is diffused over a pseudo-time
+    T = 1:
 
         d(alpha)/d(tau) = div(D grad(alpha)),   D = diag(L_h^2, L_h^2, L_v^2)/2
 
@@ -45,9 +52,9 @@ Description
     voidage
     {
         scheme          diffusion;
-        deposit         divided;    // or centre (default divided)
+        deposit         layered;    // or divided, centre (default layered)
         length          0.008;      // m: L_h, standard deviation across gravity
-        verticalLength  0.0015;     // m: L_v, along gravity (default L_h)
+        verticalLength  0.002;      // m: L_v, along gravity (default L_h)
         steps           2;          // implicit steps n, 1-20 (default 2)
         minimum         0.3;
     }
@@ -62,6 +69,7 @@ SourceFiles
 
 #include "voidageScheme.H"
 #include "surfaceFields.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -72,7 +80,16 @@ class diffusion
 :
     public voidageScheme
 {
-    bool dividedDeposit_;
+    enum class depositKind { layered, divided, centre };
+    static const Enum<depositKind> depositNames;
+    depositKind deposit_;
+
+    //- Unit vector along gravity (the z axis without gravity)
+    vector down_;
+
+    //- Centroids of the layered deposit's slabs, in units of the radius
+    //  along down_ from the centre
+    std::vector<scalar> slabCentroids_;
     scalar length_;
     scalar verticalLength_;
     label steps_;
@@ -84,6 +101,16 @@ class diffusion
     label nBarrierFaces_;
 
     void setDiffusivity(const dem::System& dem);
+
+    void addLayeredWeights
+    (
+        const dem::PeriodicBoundary& periodic,
+        const dem::Vec3& position,
+        scalar radius,
+        label centreCell,
+        const Eigen::Matrix3d& centreRotation,
+        particleWeights& out
+    ) const;
 
     template<class Type>
     void diffuse

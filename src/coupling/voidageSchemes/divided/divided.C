@@ -1,6 +1,5 @@
 #include "divided.H"
 #include "addToRunTimeSelectionTable.H"
-#include "cellLocation.H"
 #include "entryChecks.H"
 
 namespace Foam
@@ -66,28 +65,13 @@ void addDividedWeights
 {
     static const std::vector<dem::Vec3> satellites = unitSatellites();
     const label first = out.size();
-    const scalar part = 1.0/satellites.size();
     for (const dem::Vec3& s : satellites)
     {
-        Eigen::Matrix3d rotation;
-        const dem::Vec3 x =
-            periodic.wrappedPoint(position + radius*s, rotation);
-        label cell = findCellFrom(search, toVector(x), centreCell);
-        if (cell < 0)
-        {
-            cell = centreCell;
-            rotation = centreRotation;
-        }
-        label k = first;
-        while (k < out.size() && out.cell[k] != cell)
-        {
-            ++k;
-        }
-        if (k == out.size())
-        {
-            out.add(cell, 0, rotation);
-        }
-        out.weight[k] += part;
+        out.addPart
+        (
+            search, periodic, position + radius*s, 1.0/satellites.size(),
+            centreCell, centreRotation, first
+        );
     }
 }
 

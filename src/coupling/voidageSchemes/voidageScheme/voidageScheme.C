@@ -1,11 +1,44 @@
 #include "voidageScheme.H"
 #include "syncTools.H"
+#include "cellLocation.H"
 
 namespace Foam
 {
 
 defineTypeNameAndDebug(voidageScheme, 0);
 defineRunTimeSelectionTable(voidageScheme, dictionary);
+
+
+void particleWeights::addPart
+(
+    const meshSearch& search,
+    const dem::PeriodicBoundary& periodic,
+    const dem::Vec3& point,
+    scalar partWeight,
+    label centreCell,
+    const Eigen::Matrix3d& centreRotation,
+    label first
+)
+{
+    Eigen::Matrix3d pointRotation;
+    const dem::Vec3 x = periodic.wrappedPoint(point, pointRotation);
+    label c = findCellFrom(search, toVector(x), centreCell);
+    if (c < 0)
+    {
+        c = centreCell;
+        pointRotation = centreRotation;
+    }
+    label k = first;
+    while (k < size() && cell[k] != c)
+    {
+        ++k;
+    }
+    if (k == size())
+    {
+        add(c, 0, pointRotation);
+    }
+    weight[k] += partWeight;
+}
 
 
 voidageScheme::voidageScheme

@@ -80,6 +80,21 @@ struct particleWeights
         rotation.push_back(r);
     }
     label size() const { return label(cell.size()); }
+
+    //- Adds the part `weight` of a particle whose centre is in centreCell
+    //  at the point `position + offset` (periodically wrapped), merged with
+    //  the particle's entries from `first` on; a point outside the mesh
+    //  (beyond a wall) counts in the centre's cell.
+    void addPart
+    (
+        const meshSearch& search,
+        const dem::PeriodicBoundary& periodic,
+        const dem::Vec3& point,
+        scalar weight,
+        label centreCell,
+        const Eigen::Matrix3d& centreRotation,
+        label first
+    );
 };
 
 
