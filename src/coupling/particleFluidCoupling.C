@@ -140,8 +140,14 @@ particleFluidCoupling::particleFluidCoupling
     momentumToGas_(Zero),
     worstCellImbalance_(0),
     nPressureClamped_(0),
-    pressureForceFraction_(mesh.nCells(), 1)
+    pressureForceFraction_(mesh.nCells(), 1),
+    down_(0, 0, 1)
 {
+    const dem::Vec3& g = dem.gravity();
+    if (g.norm() > 0)
+    {
+        down_ = vector(g.x(), g.y(), g.z())/g.norm();
+    }
     readSettings(couplingDict);
 }
 
@@ -288,7 +294,7 @@ void particleFluidCoupling::map
     // The solid fraction the gas's pressure term sees (voidageScheme.H)
     const scalarField pressureSolid
     (
-        scheme_->averagedPressure() ? alpha : scalarField(solid/volume)
+        scheme_->averagedExchange() ? alpha : scalarField(solid/volume)
     );
     solidVolumeError_ = particleVolume_ > 0
       ? mag(gSum(alpha*volume) - particleVolume_)/particleVolume_
@@ -331,7 +337,7 @@ void particleFluidCoupling::map
     }
     lowestVoidage_ = min(lowestVoidage_, minUnclampedVoidage_);
     voidage_.correctBoundaryConditions();
-    if (model_ == momentumModel::A || scheme_->averagedPressure())
+    if (model_ == momentumModel::A || scheme_->averagedExchange())
     {
         pressureVoidage_.primitiveFieldRef() = eps;
     }
@@ -372,7 +378,7 @@ void particleFluidCoupling::map
     particleK_.assign(n, 0);
     velocityOffset_.assign(n, dem::Vec3::Zero());
     minRelaxationTime_ = GREAT;
-    const vectorField& Uc = U.primitiveField();
+    const vectorField& Uc = gasVelocitySeen(U);
     tmp<pointVectorField> pointU;
     if (gasVelocity_ == gasVelocityScheme::cellPoint)
     {
@@ -404,7 +410,8 @@ void particleFluidCoupling::map
                 (
                     cellPoint_->interpolate
                     (
-                        Uc, pointU().primitiveField(), pairs_.cell[begin],
+                        U.primitiveField(), pointU().primitiveField(),
+                        pairs_.cell[begin],
                         toVector(centrePoint_[i])
                     )
                 );
@@ -440,9 +447,35 @@ void particleFluidCoupling::map
             particleVelocity[celli] /= solid[celli];
         }
     }
+    if (scheme_->averagedExchange())
+    {
+        scheme_->average(coefficient);
+        scheme_->averageVector(explicitForce);
+    }
     dragCoefficient_.correctBoundaryConditions();
     dragForceExplicit_.correctBoundaryConditions();
     particleVelocity_.correctBoundaryConditions();
+}
+
+
+const vectorField& particleFluidCoupling::gasVelocitySeen
+(
+    const volVectorField& U
+)
+{
+    if (!scheme_->averagedExchange())
+    {
+        return U.primitiveField();
+    }
+    // The forces of a step and the next step's mapping see the same U: one
+    // average for both.
+    if (averagedOf_ != U.primitiveField())
+    {
+        averagedOf_ = U.primitiveField();
+        averagedU_ = U.primitiveField();
+        scheme_->averageVector(averagedU_);
+    }
+    return averagedU_;
 }
 
 
@@ -472,19 +505,24 @@ void particleFluidCoupling::setParticleForces
             << exit(FatalError);
     }
     const vectorField& Uc = U.primitiveField();
+    const vectorField& seen = gasVelocitySeen(U);
     const vectorField& gradPc = gradP.primitiveField();
 
     // The pressure gradient the particles feel: s_c grad(p)_c (s_c the
     // pressureForceFraction), averaged when the gas's pressure term uses
     // the averaged voidage (voidageScheme.H)
     vectorField felt(pressureForceFraction_*gradPc);
-    scheme_->averagePressureGradient(felt);
+    if (scheme_->averagedExchange())
+    {
+        scheme_->averageVector(felt);
+    }
 
-    // Particles' side: the share of each cell, w_ic (K_i (U_c + o_i - v_i) -
-    // V_i rho felt_c) in the cell's frame (v_i turned into it), is what that
-    // cell's gas gives; the particle gets the shares turned back into its
-    // own frame. (Across a rotational cyclic face the frames differ, and
-    // only the shares balance term by term.)
+    // Particles' side: the share of each cell, w_ic (K_i (seen_c + o_i -
+    // v_i) - V_i rho felt_c) in the cell's frame (v_i turned into it), is
+    // what that cell's gas gives (seen = U, or G(U) when the exchange is
+    // averaged); the particle gets the shares turned back into its own
+    // frame. (Across a rotational cyclic face the frames differ, and only
+    // the shares balance term by term.)
     vectorField toParticles(mesh_.nCells(), Zero);
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -499,7 +537,7 @@ void particleFluidCoupling::setParticleForces
                *(
                     particleK_[i]
                    *(
-                        toVec3(Uc[c])
+                        toVec3(seen[c])
                       + toCell*(velocityOffset_[i] - p.velocity[i])
                     )
                   - volume*rho_*toVec3(felt[c])
@@ -557,10 +595,18 @@ void particleFluidCoupling::report(Ostream& os) const
         << " N, imbalance "
         << (scale > 0 ? mag(momentumToParticles_ + momentumToGas_)/scale : 0)
         << " (relative: |sum of the two| over the larger), ";
-    if (scheme_->averagedPressure())
+    if (scheme_->averagedExchange())
     {
-        os  << "cell by cell the drag only (the pressure-gradient force is"
-            << " averaged, balanced over the mesh)";
+        // Across rotational cyclic faces the averaged horizontal vectors
+        // are turned with the faces, so only the component along gravity
+        // (the axis) balances to round-off there (voidageScheme.H).
+        const scalar toP = momentumToParticles_ & down_;
+        const scalar toG = momentumToGas_ & down_;
+        const scalar along = max(mag(toP), mag(toG));
+        os  << "along gravity "
+            << (along > 0 ? mag(toP + toG)/along : 0)
+            << "; averaged exchange (voidage scheme), balanced over the"
+            << " mesh, not cell by cell";
     }
     else
     {

@@ -42,9 +42,10 @@ Description
     |u_f,i - v_i|), u_f,i = sum_c w_ic U_c, eps_i = sum_c w_ic eps_c (the
     averaged void fraction) and grad(p)_i = sum_c w_ic grad(p)_c (grad(p)
     given by the solver: seriesPressureGradient.H; for a scheme with
-    averagedPressure(), diffusion, the averaged G(grad p) and eps_m = eps,
-    voidageScheme.H): the gas seen by a particle is the weight-average of
-    the cells its volume went to. The gas gets, per cell,
+    averagedExchange(), diffusion, the averaged G(U) and G(grad p), the
+    gas's drag fields averaged and eps_m = eps, voidageScheme.H): the gas
+    seen by a particle is the weight-average of the cells its volume went
+    to. The gas gets, per cell,
     the reaction of the drag, implicit in its own velocity U_c:
 
         S_c = (sum_i w_ic K_i v_i)/V_c - (sum_i w_ic K_i)/V_c U_c
@@ -190,8 +191,20 @@ private:
     //  is clamped (1 - minimum) V_c over its mapped solid volume
     scalarField pressureForceFraction_;
 
+    //- Unit vector along gravity (z without gravity): the averaged
+    //  exchange's balance is reported along it too
+    vector down_;
+
+    //- With an averaged exchange, G(U) and the U it was averaged from
+    vectorField averagedU_;
+    vectorField averagedOf_;
+
     void locate(const dem::System& dem);
     void readSettings(const dictionary& dict);
+
+    //- The gas velocity the particles see, per cell: U, or G(U) when the
+    //  exchange is averaged (voidageScheme.H)
+    const vectorField& gasVelocitySeen(const volVectorField& U);
 
 public:
 

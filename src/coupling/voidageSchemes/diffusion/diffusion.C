@@ -332,13 +332,13 @@ void diffusion::average(scalarField& alpha) const
 }
 
 
-void diffusion::averagePressureGradient(vectorField& gradP) const
+void diffusion::averageVector(vectorField& values) const
 {
     volVectorField field
     (
         IOobject
         (
-            "voidagePressureGradient",
+            "voidageAveragedVector",
             mesh_.time().timeName(),
             mesh_,
             IOobject::NO_READ,
@@ -349,10 +349,10 @@ void diffusion::averagePressureGradient(vectorField& gradP) const
         dimensionedVector(dimless, Zero),
         zeroGradientFvPatchVectorField::typeName
     );
-    field.primitiveFieldRef() = gradP;
+    field.primitiveFieldRef() = values;
     field.correctBoundaryConditions();
     diffuse(field);
-    gradP = field.primitiveField();
+    values = field.primitiveField();
 }
 
 

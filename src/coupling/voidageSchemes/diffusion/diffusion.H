@@ -38,8 +38,10 @@ Description
     no solid below it). The solve keeps sum V alpha to the solver's
     tolerance; a final rescale makes it exact to round-off.
 
-    Model B's pressure term uses the averaged void fraction, and each
-    particle feels the averaged pressure gradient (averagedPressure()).
+    The exchange is averaged with the same operator (averagedExchange(),
+    voidageScheme.H): the gas feels the averaged drag and model B's
+    pressure term uses the averaged void fraction; each particle sees the
+    averaged gas velocity and feels the averaged pressure gradient.
 
     Lengths for a burden: a layer of particles is stratified, its solid
     fraction changes over a fraction of a diameter in height and slowly
@@ -142,9 +144,9 @@ public:
 
     void average(scalarField& alpha) const override;
 
-    bool averagedPressure() const override { return true; }
+    bool averagedExchange() const override { return true; }
 
-    void averagePressureGradient(vectorField& gradP) const override;
+    void averageVector(vectorField& field) const override;
 
     void describe(Ostream& os) const override;
 };

@@ -24,13 +24,24 @@ Description
       - diffusion: centre deposit, then a diffusion of the solid fraction
         over a physical length, independent of the cells (diffusion.H).
 
-    The pressure-gradient force: model B's gas feels -(1 - eps_p) grad(p)
-    per unit volume from the particles, each particle -V_i grad(p) at its
-    weights. With averagedPressure() false eps_p is the unaveraged mapped
-    void fraction and the two balance cell by cell. With it true eps_p is
-    the averaged eps, and each particle feels the averaged gradient
-    G(grad p) (averagePressureGradient): by the self-adjointness the two
-    then balance summed over the mesh (to the tolerance of the average).
+    The exchange. With averagedExchange() false the drag goes between a
+    particle and the cells of its weights, and model B's gas feels
+    -(1 - eps_p) grad(p) with eps_p the unaveraged mapped void fraction:
+    both balance cell by cell. With it true (diffusion) the exchange is
+    averaged too: the gas feels the averaged drag, G of the deposited
+    coefficient sum_i w_ic K_i/V_c and of sum_i w_ic K_i v_i/V_c, and
+    eps_p = eps; each particle sees the averaged gas velocity G(U) and
+    feels the averaged gradient G(grad p) at its weights (averageVector).
+    By the self-adjointness, sum_c V_c a_c (G b)_c = sum_c V_c (G a)_c b_c,
+    the two sides then balance summed over the mesh: exactly (to the
+    averaging's solver tolerance) in a box; in a rotational sector the
+    component along the axis, while the horizontal components differ by
+    the turn of the averaged vectors across the cyclic faces (the drag per
+    volume is a scalar times a vector averaged in turned frames), about
+    1e-4 of the exchange in the tests. Without it cells
+    thinner than the particles would see the drag of the particles whose
+    centres they hold: a resistance as uneven as the raw deposit, which the
+    gas flows around.
 
     Smoothing passes (centre, divided): across face f of cells P, N the
     volume m_f (alpha_N - alpha_P), m_f = min(V_P/(2 F_P), V_N/(2 F_N))
@@ -162,11 +173,11 @@ public:
     //  passes
     virtual void average(scalarField& alpha) const;
 
-    virtual bool averagedPressure() const { return false; }
+    virtual bool averagedExchange() const { return false; }
 
-    //- G applied to the pressure gradient when averagedPressure(), else
-    //  nothing (the particles feel the cell's own gradient)
-    virtual void averagePressureGradient(vectorField&) const {}
+    //- G applied to a vector field (gas velocity, pressure gradient, drag
+    //  force density) when averagedExchange(); else the identity
+    virtual void averageVector(vectorField&) const {}
 
     //- One line naming the scheme and its settings
     virtual void describe(Ostream& os) const = 0;
