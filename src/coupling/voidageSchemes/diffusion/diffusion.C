@@ -213,11 +213,29 @@ void diffusion::setDiffusivity(const dem::System& dem)
 
 
 template<class Type>
-void diffusion::diffuse
-(
-    GeometricField<Type, fvPatchField, volMesh>& field
-) const
+void diffusion::diffuse(Field<Type>& values) const
 {
+    // A cell field of the values: zero gradient at the mesh's boundaries,
+    // coupled across cyclic and processor faces (named by its type: the
+    // mesh keeps each name's solver performance of one type)
+    GeometricField<Type, fvPatchField, volMesh> field
+    (
+        IOobject
+        (
+            word("voidageAverage") + pTraits<Type>::typeName,
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensioned<Type>(dimless, Zero),
+        zeroGradientFvPatchField<Type>::typeName
+    );
+    field.primitiveFieldRef() = values;
+    field.correctBoundaryConditions();
+
     tmp<fv::laplacianScheme<Type, scalar>> laplacian
     (
         fv::laplacianScheme<Type, scalar>::New
@@ -243,6 +261,7 @@ void diffusion::diffuse
         eqn.solve(controls);
     }
     SolverPerformance<Type>::debug = debug;
+    values = field.primitiveField();
 }
 
 
@@ -303,26 +322,8 @@ void diffusion::addLayeredWeights
 
 void diffusion::average(scalarField& alpha) const
 {
-    volScalarField field
-    (
-        IOobject
-        (
-            "voidageSolidFraction",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(dimless, Zero),
-        zeroGradientFvPatchScalarField::typeName
-    );
-    field.primitiveFieldRef() = alpha;
-    field.correctBoundaryConditions();
     const scalar before = gSum(alpha*mesh_.V());
-    diffuse(field);
-    alpha = field.primitiveField();
+    diffuse(alpha);
     // Exact to round-off: the solve kept the volume to its tolerance
     const scalar after = gSum(alpha*mesh_.V());
     if (after > 0)
@@ -334,25 +335,7 @@ void diffusion::average(scalarField& alpha) const
 
 void diffusion::averageVector(vectorField& values) const
 {
-    volVectorField field
-    (
-        IOobject
-        (
-            "voidageAveragedVector",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedVector(dimless, Zero),
-        zeroGradientFvPatchVectorField::typeName
-    );
-    field.primitiveFieldRef() = values;
-    field.correctBoundaryConditions();
-    diffuse(field);
-    values = field.primitiveField();
+    diffuse(values);
 }
 
 

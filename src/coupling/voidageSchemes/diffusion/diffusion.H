@@ -114,11 +114,9 @@ class diffusion
         particleWeights& out
     ) const;
 
+    //- The n implicit diffusion steps on a cell field (in place)
     template<class Type>
-    void diffuse
-    (
-        GeometricField<Type, fvPatchField, volMesh>& field
-    ) const;
+    void diffuse(Field<Type>& values) const;
 
 public:
 
