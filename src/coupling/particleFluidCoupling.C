@@ -468,8 +468,9 @@ const vectorField& particleFluidCoupling::gasVelocitySeen
         return U.primitiveField();
     }
     // The forces of a step and the next step's mapping see the same U: one
-    // average for both.
-    if (averagedOf_ != U.primitiveField())
+    // average for both. (Decided by all processors together: the average
+    // is a collective solve.)
+    if (returnReduce(averagedOf_ != U.primitiveField(), orOp<bool>()))
     {
         averagedOf_ = U.primitiveField();
         averagedU_ = U.primitiveField();

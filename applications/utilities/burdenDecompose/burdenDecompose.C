@@ -49,6 +49,15 @@ Description
     Any of OpenFOAM's decomposition methods takes the same weights
     instead.
 
+    Whatever the method, every column of cells along the axis (the cells
+    whose centres share a position across it) goes whole to one processor
+    (the one holding most of its weight; bedRings deals out whole columns
+    from the start): the diffusion voidage's layered deposit puts a
+    particle's slabs in the cells above and below its centre, which must be
+    on its processor. (A decomposition made by decomposePar alone may cut
+    the columns; the coupled run then differs from the serial one where a
+    slab lands beyond a processor face.)
+
 Usage
     burdenDecompose [-time t]
 
@@ -66,6 +75,7 @@ Usage
 #include "Simulation.H"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 using namespace Foam;
@@ -133,14 +143,16 @@ labelList equalShares
 }
 
 
-// bedRings: the cells holding particles (nParticles > 0) in rings of equal
-// particle numbers, the others dealt out by key (radius) so that every
-// domain has nCells/nDomains cells (a domain whose bed part has more keeps
-// them and gets none).
+// bedRings over columns of cells (keepColumnsWhole): the columns holding
+// particles (nParticles > 0) in rings of equal particle numbers, the others
+// dealt out by key (radius) so that every domain has as many cells (a
+// domain whose bed part has more keeps them and gets none); nCellsOf: the
+// cells of each column.
 labelList bedRings
 (
     const std::vector<scalar>& key,
     const labelList& nParticles,
+    const labelList& nCellsOf,
     const label nDomains
 )
 {
@@ -171,21 +183,87 @@ labelList bedRings
         forAll(bedDomain, k)
         {
             domain[bedCells[k]] = bedDomain[k];
-            ++nCells[bedDomain[k]];
+            nCells[bedDomain[k]] += nCellsOf[bedCells[k]];
         }
     }
-    const scalar target = scalar(nParticles.size())/nDomains;
+    const scalar target = scalar(sum(nCellsOf))/nDomains;
     label d = 0;
     for (const label k : sortedBy(gasKey))
     {
-        while (d < nDomains - 1 && nCells[d] + 0.5 > target)
+        const label n = nCellsOf[gasCells[k]];
+        while (d < nDomains - 1 && nCells[d] + 0.5*n > target)
         {
             ++d;
         }
         domain[gasCells[k]] = d;
-        ++nCells[d];
+        nCells[d] += n;
     }
     return domain;
+}
+
+
+// The column of every cell: the cells whose centres share a position
+// across the axis (to 1e-9 of the mesh's size) form one; returns the
+// number of columns.
+label columnsAlongAxis
+(
+    const polyMesh& mesh,
+    const dictionary& coeffs,
+    labelList& column
+)
+{
+    const vector axis = coeffs.found("axis")
+      ? unitDirection(coeffs, "axis") : vector(0, 0, 1);
+    const scalar grain = 1e-9*mag(mesh.bounds().span());
+    vector e1 = vector(1, 0, 0) - axis.x()*axis;
+    if (mag(e1) < 0.5)
+    {
+        e1 = vector(0, 1, 0) - axis.y()*axis;
+    }
+    e1 /= mag(e1);
+    const vector e2 = axis ^ e1;
+    std::map<std::pair<long long, long long>, label> index;
+    const pointField& centres = mesh.cellCentres();
+    column.setSize(centres.size());
+    forAll(centres, celli)
+    {
+        const auto found = index.emplace
+        (
+            std::make_pair
+            (
+                std::llround((centres[celli] & e1)/grain),
+                std::llround((centres[celli] & e2)/grain)
+            ),
+            label(index.size())
+        );
+        column[celli] = found.first->second;
+    }
+    return label(index.size());
+}
+
+
+// Every column goes whole to the domain that holds most of its weight: a
+// deposit that cuts a particle into slabs along gravity (the diffusion
+// voidage's layered deposit) then never meets a processor face between a
+// particle's centre and its slabs.
+void keepColumnsWhole
+(
+    const labelList& column,
+    const label nColumns,
+    const scalarField& weight,
+    labelList& domain,
+    const label nDomains
+)
+{
+    List<scalarField> share(nColumns, scalarField(nDomains, Zero));
+    forAll(column, celli)
+    {
+        share[column[celli]][domain[celli]] += weight[celli];
+    }
+    forAll(column, celli)
+    {
+        domain[celli] = findMax(share[column[celli]]);
+    }
 }
 
 
@@ -295,10 +373,27 @@ int main(int argc, char *argv[])
         Info<< "No DEM state to start from: cells weigh alike" << nl;
     }
 
+    labelList column;
+    const label nColumns = columnsAlongAxis(mesh, coeffs, column);
     labelList domain;
     if (method == "bedRings")
     {
-        domain = bedRings(cylindricalKey(mesh, coeffs, false), nInCell, nDomains);
+        const std::vector<scalar> radius = cylindricalKey(mesh, coeffs, false);
+        std::vector<scalar> columnRadius(nColumns);
+        labelList columnParticles(nColumns, Zero), columnCells(nColumns, Zero);
+        forAll(column, celli)
+        {
+            columnRadius[column[celli]] = radius[celli];
+            columnParticles[column[celli]] += nInCell[celli];
+            ++columnCells[column[celli]];
+        }
+        const labelList columnDomain =
+            bedRings(columnRadius, columnParticles, columnCells, nDomains);
+        domain = labelList(column.size());
+        forAll(column, celli)
+        {
+            domain[celli] = columnDomain[column[celli]];
+        }
     }
     else if (method == "azimuthal" || method == "radial")
     {
@@ -317,6 +412,7 @@ int main(int argc, char *argv[])
             decompositionMethod::New(methodDict);
         domain = decomposer->decompose(mesh, mesh.cellCentres(), weight);
     }
+    keepColumnsWhole(column, nColumns, weight, domain, nDomains);
 
     labelList domainCells(nDomains, Zero);
     labelList domainParticles(nDomains, Zero);
