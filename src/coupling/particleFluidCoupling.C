@@ -241,7 +241,9 @@ void particleFluidCoupling::locate(const dem::System& dem)
     reduce(largestDiameter_, maxOp<scalar>());
     reduce(smallestCell_, minOp<scalar>());
 
-    if (nLarger_ > 0 && !warnedLarger_)
+    // (A scheme that averages over physical lengths is meant for such
+    // cells: they are counted, not warned of.)
+    if (nLarger_ > 0 && !warnedLarger_ && !scheme_->averagedExchange())
     {
         WarningInFunction
             << nLarger_ << " particles are larger than their cells:"

@@ -30,7 +30,8 @@ Description
     Cell size: a particle larger than its cell (diameter above the cube
     root of the cell volume) makes that cell's void fraction no local
     mean; the first mapping with such particles warns, naming the largest
-    diameter and the smallest such cell, and the log counts them.
+    diameter and the smallest such cell, and the log counts them (with the
+    diffusion scheme, made for such cells, it only counts them).
 
     Forces (momentum model B, the default, paper eq. 4; A optional; the
     equations are in applications/solvers/burdenFoam/burdenFoam.C): on
