@@ -1,4 +1,5 @@
 #include "particleFluidCoupling.H"
+#include "entryChecks.H"
 
 #include "fvm.H"
 #include "fvMatrices.H"
@@ -26,31 +27,6 @@ particleFluidCoupling::gasVelocityNames
 
 namespace
 {
-
-// The enumeration value named by entry key of dict (default deflt), or a
-// stop naming the entry and the allowed names.
-template<class EnumType>
-EnumType selected
-(
-    const Enum<EnumType>& names,
-    const word& key,
-    const dictionary& dict,
-    EnumType deflt
-)
-{
-    if (!dict.found(key))
-    {
-        return deflt;
-    }
-    const word name(dict.get<word>(key));
-    if (!names.found(name))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' = " << name << " is not one of "
-            << names.names() << exit(FatalIOError);
-    }
-    return names[name];
-}
 
 dem::Vec3 toVec3(const vector& v)
 {
@@ -141,24 +117,19 @@ particleFluidCoupling::particleFluidCoupling
     worstCellImbalance_(0),
     nPressureClamped_(0),
     pressureForceFraction_(mesh.nCells(), 1),
-    down_(0, 0, 1)
+    down_(gravityDirection(dem))
 {
-    const dem::Vec3& g = dem.gravity();
-    if (g.norm() > 0)
-    {
-        down_ = vector(g.x(), g.y(), g.z())/g.norm();
-    }
     readSettings(couplingDict);
 }
 
 
 void particleFluidCoupling::readSettings(const dictionary& dict)
 {
-    model_ = selected
+    model_ = selectedEnum
     (
         momentumModelNames, "momentumModel", dict, momentumModel::B
     );
-    gasVelocity_ = selected
+    gasVelocity_ = selectedEnum
     (
         gasVelocityNames, "gasVelocity", dict, gasVelocityScheme::cell
     );

@@ -22,6 +22,7 @@ Description
 
 #include "dictionary.H"
 #include "vector.H"
+#include "Enum.H"
 
 #include <initializer_list>
 #include <string>
@@ -63,6 +64,31 @@ void checkKeywords
     std::initializer_list<const char*> known,
     bool variablesAllowed = false
 );
+
+//- The value of an enumeration named by entry key of dict (deflt when
+//  the entry is absent), or a stop naming the entry and the allowed names.
+template<class EnumType>
+EnumType selectedEnum
+(
+    const Enum<EnumType>& names,
+    const word& key,
+    const dictionary& dict,
+    EnumType deflt
+)
+{
+    if (!dict.found(key))
+    {
+        return deflt;
+    }
+    const word name(dict.get<word>(key));
+    if (!names.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << name << " is not one of "
+            << names.names() << exit(FatalIOError);
+    }
+    return names[name];
+}
 
 //- Edit (Levenshtein) distance of two names.
 label editDistance(const std::string& a, const std::string& b);

@@ -202,26 +202,45 @@ labelList bedRings
 }
 
 
+// The axis of the cylindrical methods (coeffs origin and axis, default
+// the z axis through the origin) and two unit directions across it.
+struct axisFrame
+{
+    point origin;
+    vector axis;
+    vector e1;
+    vector e2;
+};
+
+axisFrame readAxisFrame(const dictionary& coeffs)
+{
+    axisFrame f;
+    f.origin = coeffs.found("origin")
+      ? finiteVector(coeffs, "origin") : point::zero;
+    f.axis = coeffs.found("axis")
+      ? unitDirection(coeffs, "axis") : vector(0, 0, 1);
+    f.e1 = vector(1, 0, 0) - f.axis.x()*f.axis;
+    if (mag(f.e1) < 0.1)
+    {
+        f.e1 = vector(0, 1, 0) - f.axis.y()*f.axis;
+    }
+    f.e1 /= mag(f.e1);
+    f.e2 = f.axis ^ f.e1;
+    return f;
+}
+
+
 // The column of every cell: the cells whose centres share a position
 // across the axis (to 1e-9 of the mesh's size) form one; returns the
 // number of columns.
 label columnsAlongAxis
 (
     const polyMesh& mesh,
-    const dictionary& coeffs,
+    const axisFrame& frame,
     labelList& column
 )
 {
-    const vector axis = coeffs.found("axis")
-      ? unitDirection(coeffs, "axis") : vector(0, 0, 1);
     const scalar grain = 1e-9*mag(mesh.bounds().span());
-    vector e1 = vector(1, 0, 0) - axis.x()*axis;
-    if (mag(e1) < 0.5)
-    {
-        e1 = vector(0, 1, 0) - axis.y()*axis;
-    }
-    e1 /= mag(e1);
-    const vector e2 = axis ^ e1;
     std::map<std::pair<long long, long long>, label> index;
     const pointField& centres = mesh.cellCentres();
     column.setSize(centres.size());
@@ -231,8 +250,8 @@ label columnsAlongAxis
         (
             std::make_pair
             (
-                std::llround((centres[celli] & e1)/grain),
-                std::llround((centres[celli] & e2)/grain)
+                std::llround((centres[celli] & frame.e1)/grain),
+                std::llround((centres[celli] & frame.e2)/grain)
             ),
             label(index.size())
         );
@@ -272,30 +291,18 @@ void keepColumnsWhole
 std::vector<scalar> cylindricalKey
 (
     const polyMesh& mesh,
-    const dictionary& coeffs,
+    const axisFrame& frame,
     const bool azimuth
 )
 {
-    const point origin = coeffs.found("origin")
-      ? finiteVector(coeffs, "origin") : point::zero;
-    const vector axis = coeffs.found("axis")
-      ? unitDirection(coeffs, "axis") : vector(0, 0, 1);
-    vector e1 = vector(1, 0, 0) - axis.x()*axis;
-    if (mag(e1) < 0.1)
-    {
-        e1 = vector(0, 1, 0) - axis.y()*axis;
-    }
-    e1 /= mag(e1);
-    const vector e2 = axis ^ e1;
-
     const pointField& centres = mesh.cellCentres();
     std::vector<scalar> key(mesh.nCells());
     forAll(centres, celli)
     {
-        const vector r = centres[celli] - origin;
+        const vector r = centres[celli] - frame.origin;
         key[celli] = azimuth
-          ? std::atan2(r & e2, r & e1)
-          : std::hypot(r & e1, r & e2);
+          ? std::atan2(r & frame.e2, r & frame.e1)
+          : std::hypot(r & frame.e1, r & frame.e2);
     }
     return key;
 }
@@ -373,12 +380,13 @@ int main(int argc, char *argv[])
         Info<< "No DEM state to start from: cells weigh alike" << nl;
     }
 
+    const axisFrame frame = readAxisFrame(coeffs);
     labelList column;
-    const label nColumns = columnsAlongAxis(mesh, coeffs, column);
+    const label nColumns = columnsAlongAxis(mesh, frame, column);
     labelList domain;
     if (method == "bedRings")
     {
-        const std::vector<scalar> radius = cylindricalKey(mesh, coeffs, false);
+        const std::vector<scalar> radius = cylindricalKey(mesh, frame, false);
         std::vector<scalar> columnRadius(nColumns);
         labelList columnParticles(nColumns, Zero), columnCells(nColumns, Zero);
         forAll(column, celli)
@@ -399,7 +407,7 @@ int main(int argc, char *argv[])
     {
         domain = equalShares
         (
-            cylindricalKey(mesh, coeffs, method == "azimuthal"),
+            cylindricalKey(mesh, frame, method == "azimuthal"),
             weight,
             nDomains
         );

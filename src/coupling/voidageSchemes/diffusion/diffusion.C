@@ -78,7 +78,7 @@ diffusion::diffusion
 :
     voidageScheme(mesh, search, 0),
     deposit_(depositKind::layered),
-    down_(0, 0, 1),
+    down_(gravityDirection(dem)),
     slabCentroids_(slabCentroids()),
     length_(0),
     verticalLength_(0),
@@ -104,19 +104,8 @@ diffusion::diffusion
         dict,
         {"scheme", "deposit", "length", "verticalLength", "steps", "minimum"}
     );
-    const word deposit = dict.getOrDefault<word>("deposit", "layered");
-    if (!depositNames.found(deposit))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'deposit' = " << deposit << " is not one of "
-            << depositNames.names() << exit(FatalIOError);
-    }
-    deposit_ = depositNames[deposit];
-    const dem::Vec3& g = dem.gravity();
-    if (g.norm() > 0)
-    {
-        down_ = vector(g.x(), g.y(), g.z())/g.norm();
-    }
+    deposit_ =
+        selectedEnum(depositNames, "deposit", dict, depositKind::layered);
     const scalar meshSize = mag(mesh.bounds().span());
     const char* range = "(0, the mesh's diagonal]";
     length_ = scalarInRange(dict, "length", 0, meshSize, range, true);

@@ -70,6 +70,16 @@ SourceFiles
 namespace Foam
 {
 
+//- Unit vector along the DEM's gravity (the z axis without gravity)
+inline vector gravityDirection(const dem::System& dem)
+{
+    const dem::Vec3& g = dem.gravity();
+    return g.norm() > 0
+      ? vector(g.x(), g.y(), g.z())/g.norm()
+      : vector(0, 0, 1);
+}
+
+
 //- The cells a particle's volume went to, and how much of it each got
 struct particleWeights
 {
