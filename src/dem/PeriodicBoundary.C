@@ -290,12 +290,16 @@ void PeriodicBoundary::makeGhosts
     }
 }
 
-void PeriodicBoundary::updateGhosts(ParticleStore& p) const
+void PeriodicBoundary::updateGhosts(ParticleStore& p, bool skipSleeping) const
 {
     for (std::size_t g = 0; g < p.nGhost(); ++g)
     {
         const std::size_t i = p.nLocal + g;
         const int owner = p.ghostOwner[g];
+        if (skipSleeping && p.asleep[owner] && p.asleep[i])
+        {
+            continue;
+        }
         const int k = p.ghostTransform[g];
         p.position[i] = transformPoint(k, p.position[owner]);
         p.velocity[i] = transformVector(k, p.velocity[owner]);
@@ -304,12 +308,16 @@ void PeriodicBoundary::updateGhosts(ParticleStore& p) const
     }
 }
 
-void PeriodicBoundary::foldGhostLoads(ParticleStore& p) const
+void PeriodicBoundary::foldGhostLoads(ParticleStore& p, bool skipSleeping) const
 {
     for (std::size_t g = 0; g < p.nGhost(); ++g)
     {
         const std::size_t i = p.nLocal + g;
         const int owner = p.ghostOwner[g];
+        if (skipSleeping && p.asleep[owner])
+        {
+            continue;
+        }
         const int k = p.ghostTransform[g];
         p.force[owner] += inverseTransformVector(k, p.force[i]);
         p.torque[owner] += inverseTransformVector(k, p.torque[i]);

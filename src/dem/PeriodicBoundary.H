@@ -107,11 +107,14 @@ public:
     void makeGhosts(ParticleStore& p, const std::vector<double>& margin) const;
 
     // Copies owners' state onto their ghosts (after a step, without
-    // rebuilding the ghost set).
-    void updateGhosts(ParticleStore& p) const;
+    // rebuilding the ghost set). With skipSleeping, a ghost that already
+    // holds its sleeping owner's state (asleep, so at rest where it fell
+    // asleep) is left as it is.
+    void updateGhosts(ParticleStore& p, bool skipSleeping = false) const;
 
-    // Adds the force and torque accumulated on ghosts to their owners.
-    void foldGhostLoads(ParticleStore& p) const;
+    // Adds the force and torque accumulated on ghosts to their owners;
+    // with skipSleeping not to a sleeping owner, which takes no load.
+    void foldGhostLoads(ParticleStore& p, bool skipSleeping = false) const;
 
 private:
     Kind kind_ = Kind::none;

@@ -193,9 +193,14 @@ void System::listMoving()
 {
     const ParticleStore& p = particles_;
     moving_.clear();
+    halo_.clear();
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        if (!p.isHalo(i) && !(sleep_.enabled && p.asleep[i]))
+        if (p.isHalo(i))
+        {
+            halo_.push_back(int(i));
+        }
+        else if (!(sleep_.enabled && p.asleep[i]))
         {
             moving_.push_back(int(i));
         }
@@ -833,7 +838,7 @@ void System::step()
     }
     else
     {
-        periodic_.updateGhosts(p);
+        periodic_.updateGhosts(p, sleep_.enabled);
         if (sleep_.enabled && !wokenHalo.empty())
         {
             listWoken(wokenHalo);
@@ -852,13 +857,27 @@ void System::step()
 
 void System::computeForces()
 {
+    // A sleeping particle keeps the load it fell asleep with (System.H):
+    // only the moving particles, the halo copies and the ghosts are loaded.
     ParticleStore& p = particles_;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    auto clearLoad = [&](std::size_t i, const Vec3& force)
     {
-        p.force[i] = i < p.nLocal ? Vec3(p.mass[i]*gravity_) : Vec3::Zero();
+        p.force[i] = force;
         p.torque[i].setZero();
         p.rollingTorque[i].setZero();
         p.rollingLimit[i] = 0;
+    };
+    for (const int i : moving_)
+    {
+        clearLoad(i, p.mass[i]*gravity_);
+    }
+    for (const int i : halo_)
+    {
+        clearLoad(i, p.mass[i]*gravity_);
+    }
+    for (std::size_t i = p.nLocal; i < p.size(); ++i)
+    {
+        clearLoad(i, Vec3::Zero());
     }
     if (sleep_.enabled)
     {
@@ -866,7 +885,7 @@ void System::computeForces()
         wakeRequests_.clear();
     }
     pairForces();
-    periodic_.foldGhostLoads(p);
+    periodic_.foldGhostLoads(p, sleep_.enabled);
     wallContactForces();
     forcesValid_ = true;
 }
@@ -952,11 +971,15 @@ void System::pairForces()
             const Vec3 force = block.force[c].vec();
             const Vec3 rollingTorque = block.rollingTorque[c].vec();
             const double rollingLimit = block.rollingLimit[c];
-            p.force[i] += force;
-            p.torque[i] += block.torqueOnI[c].vec();
-            p.rollingTorque[i] += rollingTorque;
-            p.rollingLimit[i] += rollingLimit;
-            if (pairReaction_[pq])
+            // (a sleeping particle, or a ghost of one, takes no load)
+            if (!(sleeping && p.asleep[i]))
+            {
+                p.force[i] += force;
+                p.torque[i] += block.torqueOnI[c].vec();
+                p.rollingTorque[i] += rollingTorque;
+                p.rollingLimit[i] += rollingLimit;
+            }
+            if (pairReaction_[pq] && !(sleeping && p.asleep[j]))
             {
                 p.force[j] -= force;
                 p.torque[j] += block.torqueOnJ[c].vec();

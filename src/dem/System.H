@@ -17,7 +17,9 @@
 // Sleeping (off by default; doc/theory.md §7, "skip what a scene does not need"): a
 // particle that has touched something and moved slower than `speed` (its
 // centre and its surface spin) for `steps` steps in a row falls asleep: it
-// is no longer integrated, and contacts between two sleeping particles are
+// is no longer integrated nor loaded (it keeps, and its state shows, the
+// load it fell asleep with; nor are its periodic ghosts moved or folded,
+// so a resting particle costs no work in a step), and contacts between two sleeping particles are
 // dormant: not listed nor evaluated, their springs kept by the particles'
 // ids, so a resting bed costs nothing in the neighbour search either. A
 // contact of a sleeping particle with an awake one whose contact point moves
@@ -362,6 +364,7 @@ private:
     // the next; listed anew from the flags after a rebuild (which
     // renumbers the particles).
     std::vector<int> moving_;
+    std::vector<int> halo_;             // the halo copies, listed with moving_
     std::vector<int> wokenLastStep_;    // local indices, ascending
     bool someFellAsleep_ = false;
     void listMoving();

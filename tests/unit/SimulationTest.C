@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <random>
+#include <set>
 
 using namespace dem;
 
@@ -366,6 +368,73 @@ TEST(Sleeping, restingParticlesSleepWakeWhenHitAndChangeNothing)
     // radius (Hertz); a particle sinking into unresponsive sleepers would
     // reach 100%.
     EXPECT_LT(deepest, 0.15) << "sleeping particles still push back";
+}
+
+TEST(Sleeping, sleepingParticlesKeepTheLoadTheyFellAsleepWith)
+{
+    // A step does no work for a resting particle (System.H): while a sphere
+    // dropped on the sleeping heap wakes some of it, every particle that
+    // sleeps throughout keeps, bit for bit, the force and torque it fell
+    // asleep with, although the awake ones press on it.
+    Simulation sim = heapPour(true);
+    while (sim.system().time() < 3.0)
+    {
+        sim.step();
+    }
+    const ParticleStore& p = sim.system().particles();
+    ASSERT_GT(sim.system().nAsleep(), 0.9*p.nLocal);
+    std::map<Label, std::pair<Vec3, Vec3>> loadOf;
+    double top = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        top = std::max(top, p.position[i].z() + p.radius[i]);
+        if (p.asleep[i])
+        {
+            loadOf[p.id[i]] = {p.force[i], p.torque[i]};
+        }
+    }
+    sim.system().addParticle
+    (
+        300000, Vec3(0, 0, top + 0.02), Vec3(0, 0, -0.5), Vec3::Zero(),
+        0.004, 0, 1
+    );
+    std::set<Label> woken;
+    std::size_t pressedOn = 0;
+    while (sim.system().time() < 3.3)
+    {
+        sim.step();
+        for (std::size_t i = 0; i < p.nLocal; ++i)
+        {
+            const auto found = loadOf.find(p.id[i]);
+            if (found == loadOf.end() || woken.count(p.id[i]))
+            {
+                continue;
+            }
+            if (!p.asleep[i])
+            {
+                woken.insert(p.id[i]);
+                continue;
+            }
+            ASSERT_EQ(p.force[i], found->second.first) << "id " << p.id[i];
+            ASSERT_EQ(p.torque[i], found->second.second) << "id " << p.id[i];
+        }
+        if (sim.system().stepCount() % 50 == 0)
+        {
+            for (std::size_t i = 0; i < p.nLocal; ++i)
+            {
+                for (std::size_t j = 0; j < p.nLocal; ++j)
+                {
+                    const double reach = p.radius[i] + p.radius[j];
+                    pressedOn += !p.asleep[i] && p.asleep[j]
+                     && (p.position[i] - p.position[j]).squaredNorm()
+                      < reach*reach;
+                }
+            }
+        }
+    }
+    EXPECT_GT(woken.size(), 0u) << "the impact woke particles";
+    EXPECT_LT(woken.size(), loadOf.size()) << "others slept throughout";
+    EXPECT_GT(pressedOn, 0u) << "awake particles pressed on sleeping ones";
 }
 
 TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
