@@ -228,11 +228,16 @@ double PeriodicBoundary::distanceToBoundary(const Vec3& x) const
         // Distance to each bounding half-plane {t u + s axis, t >= 0}: to
         // its face if x projects onto it, else to its edge, the axis.
         const Vec3 d = x - origin_;
+        // (rho only when needed: this runs for every particle at a build)
         const double a = d.dot(e1_), b = d.dot(e2_);
-        const double rho = std::hypot(a, b);
         const double c = sectorCos_, s = sectorSin_;
-        const double toLow = a >= 0 ? std::abs(b) : rho;
         const double alongHigh = a*c + b*s;
+        if (a >= 0 && alongHigh >= 0)
+        {
+            return std::min(std::abs(b), std::abs(-a*s + b*c));
+        }
+        const double rho = std::sqrt(a*a + b*b);
+        const double toLow = a >= 0 ? std::abs(b) : rho;
         const double toHigh = alongHigh >= 0 ? std::abs(-a*s + b*c) : rho;
         return std::min(toLow, toHigh);
     }

@@ -413,9 +413,6 @@ void System::rebuild()
         ghostMargin_[i] = 2*rMax + 2*reach_[i];
     }
     periodic_.makeGhosts(p, ghostMargin_);
-    buildPairs(rMax);
-    buildNearWalls();
-
     allowedMove2_.resize(p.nLocal);
     asleepAtBuild_.resize(p.nLocal);
     for (std::size_t i = 0; i < p.nLocal; ++i)
@@ -423,6 +420,8 @@ void System::rebuild()
         allowedMove2_[i] = reach_[i]*reach_[i];
         asleepAtBuild_[i] = sleep_.enabled && p.asleep[i];
     }
+    buildPairs(rMax);
+    buildNearWalls();
 
     positionAtBuild_.assign
     (
@@ -731,22 +730,36 @@ void System::buildPairs(double rMax)
 
 void System::buildNearWalls()
 {
+    // A particle asleep at the build cannot reach a wall before it wakes:
+    // its walls are found when it first moves (nearWallsOf), so a build
+    // costs nothing for a resting bed.
     const ParticleStore& p = particles_;
-    nearWallStart_.assign(p.nLocal + 1, 0);
+    nearWallBegin_.assign(p.nLocal, unsearched);
+    nearWallEnd_.assign(p.nLocal, unsearched);
     nearWall_.clear();
     for (std::size_t i = 0; i < p.nLocal; ++i)
     {
-        for (int w = 0; w < walls_.size(); ++w)
+        if (!asleepAtBuild_[i])
         {
-            // Within reach before the next rebuild, when the particle has
-            // moved its reach at most.
-            if (walls_.gap(w, p.position[i], p.radius[i]) < reach_[i])
-            {
-                nearWall_.push_back(w);
-            }
+            findNearWalls(i);
         }
-        nearWallStart_[i + 1] = int(nearWall_.size());
     }
+}
+
+void System::findNearWalls(std::size_t i)
+{
+    // Within reach before the next rebuild, when the particle has moved its
+    // reach at most since the build (a woken one has not moved yet).
+    const ParticleStore& p = particles_;
+    nearWallBegin_[i] = int(nearWall_.size());
+    for (int w = 0; w < walls_.size(); ++w)
+    {
+        if (walls_.gap(w, p.position[i], p.radius[i]) < reach_[i])
+        {
+            nearWall_.push_back(w);
+        }
+    }
+    nearWallEnd_[i] = int(nearWall_.size());
 }
 
 void System::kick(double halfStep)
@@ -1009,7 +1022,11 @@ void System::wallContactForces()
 
     for (const int i : moving_)
     {
-        const int begin = nearWallStart_[i], end = nearWallStart_[i + 1];
+        if (nearWallBegin_[i] == unsearched)
+        {
+            findNearWalls(i);
+        }
+        const int begin = nearWallBegin_[i], end = nearWallEnd_[i];
         if (begin == end)
         {
             continue;

@@ -272,9 +272,14 @@ private:
     PairContactBlock contactBlock_;
     std::vector<int> apart_;
 
-    // Walls each local particle may touch before the next rebuild.
-    std::vector<int> nearWallStart_;
+    // Walls each local particle may touch before the next rebuild:
+    // nearWall_[nearWallBegin_[i] .. nearWallEnd_[i]), unsearched for a
+    // particle asleep at the build until it moves.
+    static constexpr int unsearched = -1;
+    std::vector<int> nearWallBegin_;
+    std::vector<int> nearWallEnd_;
     std::vector<int> nearWall_;
+    void findNearWalls(std::size_t i);
 
     int axisCoreWall_ = -1;
     double axisCoreRadius_ = 0;
