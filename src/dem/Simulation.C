@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <zlib.h>
+
 namespace dem
 {
 
@@ -33,6 +35,12 @@ const char* const particleColumns =
 // Exact text form of a double, and its reader.
 std::string hex(double value)
 {
+    // (+0, the most common value of a resting bed, as "0": a sixth of the
+    // characters; -0 keeps its sign)
+    if (value == 0 && !std::signbit(value))
+    {
+        return "0";
+    }
     char buffer[40];
     std::snprintf(buffer, sizeof(buffer), "%a", value);
     return buffer;
@@ -362,10 +370,25 @@ void Simulation::writeState(const std::string& fileName)
     // Written beside and renamed into place, so a run stopped while writing
     // leaves no truncated state: the file is whole or not there
     const std::string partial = fileName + ".writing";
-    std::ofstream file(partial, std::ios::binary);
-    file << body << checksum;
-    file.close();
-    if (!file || std::rename(partial.c_str(), fileName.c_str()) != 0)
+    bool written = false;
+    if (compressState_)
+    {
+        // gzip's fastest level: a resting bed's state shrinks about three
+        // times, and the readers (gzread, Python's gzip) take either form.
+        const std::string text = body + checksum;
+        gzFile file = gzopen(partial.c_str(), "wb1");
+        written = file
+         && gzwrite(file, text.data(), unsigned(text.size())) == int(text.size());
+        written = file && gzclose(file) == Z_OK && written;
+    }
+    else
+    {
+        std::ofstream file(partial, std::ios::binary);
+        file << body << checksum;
+        file.close();
+        written = bool(file);
+    }
+    if (!written || std::rename(partial.c_str(), fileName.c_str()) != 0)
     {
         std::remove(partial.c_str());
         throw std::runtime_error
@@ -383,14 +406,32 @@ namespace
 // The text of a state file before its checksum line, checked against it.
 std::string verifiedStateText(const std::string& fileName)
 {
-    std::ifstream is(fileName, std::ios::binary);
+    // gzread reads a gzip-compressed state and a plain one alike.
+    gzFile is = gzopen(fileName.c_str(), "rb");
     if (!is)
     {
         throw InputError(fileName, "", "cannot open the DEM state file");
     }
-    std::ostringstream buffer;
-    buffer << is.rdbuf();
-    std::string text = buffer.str();
+    std::string text;
+    char chunk[1 << 16];
+    int n = 0;
+    while ((n = gzread(is, chunk, sizeof(chunk))) > 0)
+    {
+        text.append(chunk, std::size_t(n));
+    }
+    int error = Z_OK;
+    const char* message = gzerror(is, &error);
+    const std::string reason = n < 0 ? message : "";
+    gzclose(is);
+    if (n < 0)
+    {
+        throw InputError
+        (
+            fileName, "checksum",
+            "not reached: the compressed state is cut short or damaged"
+            " (gzip: " + reason + ")"
+        );
+    }
     if (text.compare(0, std::strlen(stateHeader), stateHeader) != 0)
     {
         throw InputError

@@ -110,6 +110,9 @@ public:
     // Decomposed, each processor writes the particles it owns; reading
     // several files (the processors' states of one time) merges them.
     void writeState(const std::string& fileName);
+    // Whether writeState writes the file gzip-compressed (the case's
+    // writeCompression; the readers take either form).
+    void setStateCompression(bool compressed) { compressState_ = compressed; }
     // The case's size classes, written into and checked against states.
     void setSizeClasses(std::vector<SizeClass> classes)
     {
@@ -135,6 +138,7 @@ private:
     std::vector<Inserter> inserters_;
     std::vector<Sink> sinks_;
     std::vector<SizeClass> sizeClasses_;
+    bool compressState_ = false;
     Vec3 domainLower_;
     Vec3 domainUpper_;
     Label nextId_ = 0;

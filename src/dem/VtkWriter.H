@@ -1,6 +1,7 @@
 // Particle output that ParaView opens: VTK XML PolyData (.vtp) per written
 // time, one vertex per particle with id, diameter, velocity, angular
-// velocity, size class and material; and a ParaView collection (.pvd)
+// velocity, size class, material and whether it sleeps, in single
+// precision, binary and zlib-compressed; and a ParaView collection (.pvd)
 // listing the times, so the series plays as an animation.
 #pragma once
 

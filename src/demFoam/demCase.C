@@ -847,6 +847,12 @@ void demCase::read()
         )
     );
     simulation_->setSizeClasses(sizeClasses_);
+    // demState compressed as the case's other files (controlDict
+    // writeCompression)
+    simulation_->setStateCompression
+    (
+        runTime_.writeCompression() == IOstream::COMPRESSED
+    );
     writeVtk_ = dict.lookupOrDefault<bool>("writeVtk", true);
     readDecomposition();
 }

@@ -137,7 +137,13 @@ TEST(Insertion, noInsertedParticleOverlaps)
     EXPECT_LT(deepest, 0.05);
 }
 
-TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
+namespace
+{
+
+// n steps, a state written (gzip-compressed or plain), n more steps; and n
+// steps from the state read back: the two runs must agree bit for bit.
+// Returns the state file's size.
+std::size_t expectRestartBitForBit(bool compressed)
 {
     const long n = 3000;
     const std::string file = ::testing::TempDir() + "/burdenDemState";
@@ -147,6 +153,7 @@ TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
     {
         continuous.step();
     }
+    continuous.setStateCompression(compressed);
     continuous.writeState(file);
     for (long s = 0; s < n; ++s)
     {
@@ -159,16 +166,24 @@ TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
     {
         restarted.step();
     }
+    std::FILE* f = std::fopen(file.c_str(), "rb");
+    unsigned char magic[2] = {};
+    const bool gzipped =
+        f && std::fread(magic, 1, 2, f) == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+    std::fseek(f, 0, SEEK_END);
+    const std::size_t size = std::size_t(std::ftell(f));
+    std::fclose(f);
     std::remove(file.c_str());
+    EXPECT_EQ(gzipped, compressed) << "gzip magic bytes";
 
     const ParticleStore& a = continuous.system().particles();
     const ParticleStore& b = restarted.system().particles();
-    ASSERT_GT(a.nLocal, 50u);
-    ASSERT_EQ(a.nLocal, b.nLocal);
+    EXPECT_GT(a.nLocal, 50u);
+    EXPECT_EQ(a.nLocal, b.nLocal);
     EXPECT_EQ(continuous.system().stepCount(), restarted.system().stepCount());
     EXPECT_EQ(continuous.system().time(), restarted.system().time());
     std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.nLocal; ++i)
+    for (std::size_t i = 0; i < std::min(a.nLocal, b.nLocal); ++i)
     {
         differing += a.id[i] != b.id[i] || a.position[i] != b.position[i]
             || a.velocity[i] != b.velocity[i]
@@ -176,6 +191,23 @@ TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
     }
     EXPECT_EQ(differing, 0u);
     EXPECT_EQ(continuous.ledger().removedCount, restarted.ledger().removedCount);
+    return size;
+}
+
+} // namespace
+
+TEST(Restart, nStepsRestartNStepsEqualsTwoNStepsBitForBit)
+{
+    expectRestartBitForBit(false);
+}
+
+TEST(Restart, compressedStateRestartsBitForBitAndIsSmaller)
+{
+    // (the same charge, so the same state: gzip's fastest level keeps
+    // less than half of it)
+    const std::size_t plain = expectRestartBitForBit(false);
+    const std::size_t compressed = expectRestartBitForBit(true);
+    EXPECT_LT(compressed, plain/2);
 }
 
 namespace

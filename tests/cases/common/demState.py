@@ -5,6 +5,7 @@ A state names its materials (with density) and size classes, which
 processor's part of how many it is, and its particle columns, and ends with
 the CRC-32 of everything before the checksum line: the reader checks it.
 """
+import gzip
 import math
 import os
 import re
@@ -25,6 +26,8 @@ def verified_text(path):
     """The lines of a state before its checksum line, checked against it."""
     with open(path, "rb") as f:
         data = f.read()
+    if data[:2] == b"\x1f\x8b":     # written with writeCompression on
+        data = gzip.decompress(data)
     if not data.startswith(HEADER.encode() + b"\n"):
         raise StateError(f"{path}: not a burdenFoam DEM state of version 2")
     cut = data.rfind(b"\nchecksum ")

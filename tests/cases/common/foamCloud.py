@@ -1,12 +1,24 @@
 """Readers of OpenFOAM ascii files the case tests check: the lists of a
-lagrangian cloud's fields and its positions (v1912 'positions' format)."""
+lagrangian cloud's fields and its positions (v1912 'positions' format),
+plain or gzip-compressed (a case with writeCompression on writes name.gz)."""
+import gzip
+import os
 import re
+
+
+def read_text(path):
+    """The text of an OpenFOAM file, from path or, if absent, path.gz."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        with gzip.open(path + ".gz", "rt") as f:
+            return f.read()
+    with open(path) as f:
+        return f.read()
 
 
 def field(path):
     """An OpenFOAM ascii list after the FoamFile header: "N ( entries )",
     or "N{value}" when all N entries are equal (scalars, labels, vectors)."""
-    text = open(path).read()
+    text = read_text(path)
     text = text[text.index("}", text.index("FoamFile")) + 1:]
     text = re.sub(r"//.*", "", text)
     uniform = re.search(r"(\d+)\s*\{([^}]*)\}", text)
@@ -24,6 +36,6 @@ def field(path):
 
 def positions(path):
     """The points of a cloud's positions file: '(x y z) celli' entries."""
-    text = open(path).read()
+    text = read_text(path)
     return [tuple(map(float, m)) for m in
             re.findall(r"\(([-0-9.eE+]+) ([-0-9.eE+]+) ([-0-9.eE+]+)\) -?\d+", text)]
