@@ -593,6 +593,10 @@ void Simulation::read
     (
         parts.force, parts.torque, parts.rollingTorque, parts.rollingLimit
     );
+    if (parts.wokenUnloaded)
+    {
+        system_.invalidateLoads();
+    }
     system_.setTime(parts.time, parts.steps);
 }
 
@@ -871,6 +875,8 @@ void Simulation::readPart
         p.image[base + i] = image[i];
         // A state written with sleeping on starts awake in a run without.
         p.asleep[base + i] = char(system_.sleep().enabled && asleep[i]);
+        parts.wokenUnloaded = parts.wokenUnloaded
+         || (asleep[i] && !system_.sleep().enabled);
         p.quietSteps[base + i] = quietSteps[i];
         p.wallHistory[base + i] = history[i];
     }

@@ -160,6 +160,9 @@ private:
         std::unordered_set<Label> ids;
         int nParts = 0;                 // of the state as written
         std::vector<char> partRead;     // by processor
+        // Particles written asleep (without loads), read by a run with
+        // sleeping off: their loads must be computed before the first kick.
+        bool wokenUnloaded = false;
     };
     // Reads one file of a state into parts (the particles into the
     // system); the first file gives the time, inserters and ledger start.

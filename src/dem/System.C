@@ -1191,9 +1191,14 @@ void System::wakeAndSleep()
         {
             if (++p.quietSteps[i] >= sleep_.steps)
             {
+                // (it carries no load while asleep, and restarts from rest)
                 p.asleep[i] = 1;
                 p.velocity[i].setZero();
                 p.angularVelocity[i].setZero();
+                p.force[i].setZero();
+                p.torque[i].setZero();
+                p.rollingTorque[i].setZero();
+                p.rollingLimit[i] = 0;
                 someFellAsleep_ = true;
             }
         }

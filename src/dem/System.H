@@ -17,9 +17,9 @@
 // Sleeping (off by default; doc/theory.md §7, "skip what a scene does not need"): a
 // particle that has touched something and moved slower than `speed` (its
 // centre and its surface spin) for `steps` steps in a row falls asleep: it
-// is no longer integrated nor loaded (it keeps, and its state shows, the
-// load it fell asleep with; nor are its periodic ghosts moved or folded,
-// so a resting particle costs no work in a step), and contacts between two sleeping particles are
+// is no longer integrated nor loaded (its load is zero, as its state file
+// shows; nor are its periodic ghosts moved or folded, so a resting
+// particle costs no work in a step), and contacts between two sleeping particles are
 // dormant: not listed nor evaluated, their springs kept by the particles'
 // ids, so a resting bed costs nothing in the neighbour search either. A
 // contact of a sleeping particle with an awake one whose contact point moves
@@ -236,6 +236,8 @@ public:
     // the last step written too (setLoads on reading), N steps + restart +
     // N steps then equals 2N steps bit for bit.
     void checkpoint();
+    // The loads (of a state just read) are recomputed before the next kick.
+    void invalidateLoads() { forcesValid_ = false; }
 
     // Forces and torques of the local particles from a restart file.
     void setLoads

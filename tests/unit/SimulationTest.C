@@ -402,12 +402,12 @@ TEST(Sleeping, restingParticlesSleepWakeWhenHitAndChangeNothing)
     EXPECT_LT(deepest, 0.15) << "sleeping particles still push back";
 }
 
-TEST(Sleeping, sleepingParticlesKeepTheLoadTheyFellAsleepWith)
+TEST(Sleeping, sleepingParticlesCarryNoLoad)
 {
     // A step does no work for a resting particle (System.H): while a sphere
     // dropped on the sleeping heap wakes some of it, every particle that
-    // sleeps throughout keeps, bit for bit, the force and torque it fell
-    // asleep with, although the awake ones press on it.
+    // sleeps throughout carries no load (zero force and torque, as written
+    // in its state), although the awake ones press on it.
     Simulation sim = heapPour(true);
     while (sim.system().time() < 3.0)
     {
@@ -423,6 +423,8 @@ TEST(Sleeping, sleepingParticlesKeepTheLoadTheyFellAsleepWith)
         if (p.asleep[i])
         {
             loadOf[p.id[i]] = {p.force[i], p.torque[i]};
+            ASSERT_EQ(p.force[i], Vec3::Zero()) << "id " << p.id[i];
+            ASSERT_EQ(p.torque[i], Vec3::Zero()) << "id " << p.id[i];
         }
     }
     sim.system().addParticle
