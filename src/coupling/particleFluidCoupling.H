@@ -77,7 +77,7 @@ Description
     unsmoothed voidage is clamped ("unsmoothed") beside that of eps. The
     particle forces are computed after the gas solve from its final U and
     p, and act, constant, over all the DEM sub-steps of the next CFD step
-    (in every half kick, System.H): the particles get the momentum the gas
+    (in every half kick, VelocityVerlet.H): the particles get the momentum the gas
     got, one CFD step later.
 
     Model A: the fluid's pressure term is -eps grad(p) with eps the

@@ -196,7 +196,7 @@ void Decomposition::pack
 (
     System& system,
     const std::vector<std::size_t>& indices,
-    const std::vector<System::PairSpring>& arrived,
+    const std::vector<PairSpring>& arrived,
     ByteWriter& out
 )
 {
@@ -208,12 +208,12 @@ void Decomposition::pack
         flagged[i] = 1;
         ids.insert(p.id[i]);
     }
-    std::vector<System::PairSpring> springs;
+    std::vector<PairSpring> springs;
     if (!indices.empty())
     {
         springs = system.springsOf(flagged);
     }
-    for (const System::PairSpring& s : arrived)
+    for (const PairSpring& s : arrived)
     {
         if (ids.count(s.idA) || ids.count(s.idB))
         {
@@ -226,7 +226,7 @@ void Decomposition::pack
         p.packLocal(i, out);
     }
     out.put(std::uint64_t(springs.size()));
-    for (const System::PairSpring& s : springs)
+    for (const PairSpring& s : springs)
     {
         out.put(s);
     }
@@ -238,7 +238,7 @@ void Decomposition::unpack
     ByteReader& in,
     int owner,
     const IdIndex& haloIndex,
-    std::vector<System::PairSpring>& arrived
+    std::vector<PairSpring>& arrived
 )
 {
     const std::uint64_t nParticles = in.get<std::uint64_t>();
@@ -249,7 +249,7 @@ void Decomposition::unpack
     const std::uint64_t nSprings = in.get<std::uint64_t>();
     for (std::uint64_t k = 0; k < nSprings; ++k)
     {
-        arrived.push_back(in.get<System::PairSpring>());
+        arrived.push_back(in.get<PairSpring>());
     }
 }
 
@@ -257,7 +257,7 @@ void Decomposition::migrate
 (
     System& system,
     const std::vector<std::vector<std::size_t>>& leaving,
-    std::vector<System::PairSpring>& arrived
+    std::vector<PairSpring>& arrived
 )
 {
     ParticleStore& p = system.particles();
@@ -291,7 +291,7 @@ void Decomposition::refreshHalo
 (
     System& system,
     const std::vector<std::vector<std::size_t>>& exports,
-    std::vector<System::PairSpring>& arrived
+    std::vector<PairSpring>& arrived
 )
 {
     ParticleStore& p = system.particles();
@@ -384,7 +384,7 @@ std::vector<std::vector<std::size_t>> Decomposition::haloExports
     // The neighbour list pairs i and j closer than ri + rj + ai + aj, at
     // most 2 rMax + ai + aj, the reach a being skin/2 for a slow particle
     // and at most one contact range h = 2 rMax + skin for a fast one
-    // (System.H). On a grid of cells h, j is so within 1 cell of a slow i
+    // (NeighbourList.H). On a grid of cells h, j is so within 1 cell of a slow i
     // when both are slow, 2 cells when one is fast and 3 when both are:
     // each rank marks the cells within 1 and 2 cells of its particles and
     // within 2 and 3 of its fast ones, and receives the others' particles
@@ -502,7 +502,7 @@ void Decomposition::exchange(System& system, double contactRange)
     ParticleStore& p = system.particles();
     // Springs that arrive (with those held by distribute) are added once
     // all particles are in place.
-    std::vector<System::PairSpring> arrived;
+    std::vector<PairSpring> arrived;
     arrived.swap(held_);
 
     // Particles that left this rank's part go to the rank that holds them

@@ -23,9 +23,9 @@
 // Halo states are sent each step after the drift (position, velocity, spin,
 // sleep flag; sleeping particles only when the flag changes), so a copy
 // always equals its owner when forces are computed;
-// a copy its owner woke gets its dormant contacts listed (System). Springs
+// a copy its owner woke gets its dormant contacts listed (NeighbourList.H). Springs
 // travel with the particles, keyed by the two ids and the periodic image
-// (System::springsOf, addSprings), so a contact keeps its history through
+// (ContactHistory.H; System::springsOf, addSprings), so a contact keeps its history through
 // migration and through a partner's arrival in the halo.
 //
 // The coupled solver owns particles by the mesh's cells: that maps onto
@@ -38,6 +38,7 @@
 
 #include "Communicator.H"
 #include "ParticleStore.H"
+#include "RankExchange.H"
 #include "System.H"
 #include "Types.H"
 
@@ -69,12 +70,12 @@ struct Obstacle
     double radius;
 };
 
-class Decomposition
+class Decomposition : public RankExchange
 {
 public:
     Decomposition(Communicator& communicator, Partition& partition);
 
-    Communicator& communicator() { return comm_; }
+    Communicator& communicator() override { return comm_; }
     int rank() const { return comm_.rank(); }
     int nRanks() const { return comm_.size(); }
 
@@ -85,17 +86,17 @@ public:
     // At a rebuild, after the owned particles are wrapped into the domain:
     // migrates particles that left this rank's part and makes the halo
     // anew (contactRange: 2 rMax + skin).
-    void exchange(System& system, double contactRange);
+    void exchange(System& system, double contactRange) override;
 
     // After the rebuild has (re)sorted the particles: the order in which
     // halo states go out and come in each step (by id on both sides).
-    void indexHalo(const ParticleStore& p);
+    void indexHalo(const ParticleStore& p) override;
 
     // After the drift: owners' states to their halo copies. Appends the
     // halo copies whose owners woke them since the last call. Takes this
     // rank's need of a rebuild and returns whether any rank needs one
     // (sent along, so a step costs one exchange).
-    bool updateHalo(ParticleStore& p, std::vector<int>& woken, bool rebuild);
+    bool updateHalo(ParticleStore& p, std::vector<int>& woken, bool rebuild) override;
 
     // The owned particles of all ranks whose centre, or a periodic image
     // of it, lies in the box (for insertion, which must see them all).
@@ -128,7 +129,7 @@ private:
     std::vector<Bytes> haloSend_;
     std::vector<Bytes> haloReceived_;
     // Springs of particles distribute removed, until the first exchange.
-    std::vector<System::PairSpring> held_;
+    std::vector<PairSpring> held_;
     std::size_t nHalo_ = 0;
     long nMigrated_ = 0;
 
@@ -162,7 +163,7 @@ private:
     (
         System& system,
         const std::vector<std::size_t>& indices,
-        const std::vector<System::PairSpring>& arrived,
+        const std::vector<PairSpring>& arrived,
         ByteWriter& out
     );
     // Reads what pack wrote: particles owned by `owner` (-1: here; those
@@ -174,14 +175,14 @@ private:
         ByteReader& in,
         int owner,
         const IdIndex& copies,
-        std::vector<System::PairSpring>& arrived
+        std::vector<PairSpring>& arrived
     );
     // Sends leaving[r] (owned local indices) to rank r to own.
     void migrate
     (
         System& system,
         const std::vector<std::vector<std::size_t>>& leaving,
-        std::vector<System::PairSpring>& arrived
+        std::vector<PairSpring>& arrived
     );
     // Makes each rank r's halo copies of this rank's particles those of
     // exports[r]: it drops those no longer listed and gets the new ones
@@ -190,7 +191,7 @@ private:
     (
         System& system,
         const std::vector<std::vector<std::size_t>>& exports,
-        std::vector<System::PairSpring>& arrived
+        std::vector<PairSpring>& arrived
     );
 
     // Owned particles within reach of each other rank's owned ones.

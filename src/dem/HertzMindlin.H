@@ -33,7 +33,7 @@
 //                heap of a size mix creeps). Returned apart from the
 //                other torques, because the integrator limits the sum of a
 //                particle's rolling torques so that one step of it never
-//                reverses the particle's spin (System.H): a contact-by-
+//                reverses the particle's spin (VelocityVerlet.H): a contact-by-
 //                contact limit lets several contacts together overshoot,
 //                and a resting heap then jitters.
 #pragma once

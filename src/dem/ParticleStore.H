@@ -50,7 +50,7 @@ struct ParticleStore
     std::vector<int> material;
     std::vector<int> sizeClass;
     std::vector<Label> id;
-    // Resting particles that are not integrated (System.H, sleeping);
+    // Resting particles that are not integrated (Sleeping.H);
     // ghosts carry their owner's flag.
     std::vector<char> asleep;
 
@@ -61,7 +61,7 @@ struct ParticleStore
     std::vector<int> quietSteps;        // consecutive steps at rest
     // Force from outside the DEM (the gas: drag and pressure gradient, set
     // by the coupled solver once per CFD step), added to gravity and the
-    // contacts in every half kick (System.H); zero unless a caller sets
+    // contacts in every half kick (VelocityVerlet.H); zero unless a caller sets
     // it. A sleeping particle stays asleep whatever its external force.
     std::vector<Vec3> externalForce;
     // Neighbour-list bookkeeping of System, moved with the particles when
@@ -114,6 +114,11 @@ struct ParticleStore
     std::size_t size() const { return position.size(); }
     std::size_t nGhost() const { return size() - nLocal; }
     bool isGhost(std::size_t i) const { return i >= nLocal; }
+    // The local particle a ghost copies (a local particle: itself).
+    int ownerOf(int i) const
+    {
+        return isGhost(i) ? ghostOwner[i - nLocal] : i;
+    }
 
     // Appends a local particle (only while there are no ghosts).
     void addLocal

@@ -131,11 +131,17 @@ Simulation::Simulation
     }
 }
 
+void Simulation::setDecomposition(Decomposition* d)
+{
+    decomposition_ = d;
+    system_.setRankExchange(d);
+}
+
 void Simulation::setInitialFromPresent()
 {
     initialCount_ = long(system_.particles().nOwned());
     initialMass_ = system_.particles().totalMass();
-    if (Decomposition* d = system_.decomposition())
+    if (Decomposition* d = decomposition_)
     {
         initialCount_ = long(d->communicator().sum(double(initialCount_)));
         initialMass_ = d->communicator().sum(initialMass_);
@@ -144,7 +150,7 @@ void Simulation::setInitialFromPresent()
 
 void Simulation::distribute()
 {
-    Decomposition* d = system_.decomposition();
+    Decomposition* d = decomposition_;
     if (!d)
     {
         return;
@@ -164,7 +170,7 @@ void Simulation::step()
 {
     for (Inserter& inserter : inserters_)
     {
-        inserter.insertDue(system_, nextId_, system_.decomposition());
+        inserter.insertDue(system_, nextId_, decomposition_);
     }
     system_.step();
     drainAndCheck();
@@ -250,7 +256,7 @@ MassLedger Simulation::ledger() const
         l.removedMass += sink.mass;
     }
     // Inserters are the same on every rank; the rest is summed.
-    if (Decomposition* d = system_.decomposition())
+    if (Decomposition* d = decomposition_)
     {
         std::vector<double> local
         {
@@ -271,7 +277,7 @@ void Simulation::writeState(const std::string& fileName)
     system_.checkpoint();
     std::ostringstream os;
     const ParticleStore& p = system_.particles();
-    const Decomposition* d = system_.decomposition();
+    const Decomposition* d = decomposition_;
     os << stateHeader << '\n'
        << "time " << hex(system_.time()) << " steps " << system_.stepCount()
        << " nextId " << nextId_ << '\n'
@@ -332,13 +338,13 @@ void Simulation::writeState(const std::string& fileName)
         }
         os << '\n';
     }
-    std::vector<System::PairSpring> springs = system_.pairSprings();
+    std::vector<PairSpring> springs = system_.pairSprings();
     springs.erase
     (
         std::remove_if
         (
             springs.begin(), springs.end(),
-            [&](const System::PairSpring& s)
+            [&](const PairSpring& s)
             {
                 return !owned.count(s.idA) && !owned.count(s.idB);
             }
@@ -346,7 +352,7 @@ void Simulation::writeState(const std::string& fileName)
         springs.end()
     );
     os << "springs " << springs.size() << '\n';
-    for (const System::PairSpring& s : springs)
+    for (const PairSpring& s : springs)
     {
         os << s.idA << ' ' << s.idB << ' ' << s.relativeImage.x() << ' '
            << s.relativeImage.y() << ' ' << s.relativeImage.z();
@@ -562,7 +568,7 @@ void Simulation::read
     // A decomposed run reads its own processor's part; everything else (a
     // serial restart, a merge of the processors' files, an initial bed)
     // must hold every part of the state.
-    const Decomposition* d = system_.decomposition();
+    const Decomposition* d = decomposition_;
     const bool ownPart = d && parts.nParts == d->nRanks()
         && fileNames.size() == 1 && parts.partRead[d->rank()];
     if (!ownPart)
@@ -886,7 +892,7 @@ void Simulation::readPart
     is >> nSprings;
     for (std::size_t k = 0; k < nSprings && is; ++k)
     {
-        System::PairSpring s;
+        PairSpring s;
         is >> s.idA >> s.idB >> s.relativeImage.x() >> s.relativeImage.y()
            >> s.relativeImage.z();
         s.tangentialOverlap = readVec(is);

@@ -18,6 +18,8 @@
 namespace dem
 {
 
+class Decomposition;
+
 // Particles whose centre is in the box while the sink is active (from
 // startTime on: a sink above a poured bed trims it to its thickness) are
 // removed and counted.
@@ -83,6 +85,11 @@ public:
 
     System& system() { return system_; }
     const System& system() const { return system_; }
+
+    // Runs this simulation as one rank of a decomposed DEM (Decomposition.H;
+    // null: alone). Steps are then collective.
+    void setDecomposition(Decomposition* d);
+    Decomposition* decomposition() const { return decomposition_; }
     const std::vector<Inserter>& inserters() const { return inserters_; }
     const std::vector<Sink>& sinks() const { return sinks_; }
 
@@ -135,6 +142,7 @@ public:
 
 private:
     System system_;
+    Decomposition* decomposition_ = nullptr;
     std::vector<Inserter> inserters_;
     std::vector<Sink> sinks_;
     std::vector<SizeClass> sizeClasses_;
@@ -152,7 +160,7 @@ private:
     // What the files of one state add up to before it is set.
     struct StateParts
     {
-        std::vector<System::PairSpring> springs;
+        std::vector<PairSpring> springs;
         std::vector<Vec3> force, torque, rollingTorque;
         std::vector<double> rollingLimit;
         double time = 0;

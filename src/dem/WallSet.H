@@ -47,6 +47,12 @@ public:
 
     int size() const { return int(entries_.size()); }
     int material(int wall) const { return entries_[wall].material; }
+    // The material a particle of `particleMaterial` meets at the wall.
+    int materialMeeting(int wall, int particleMaterial) const
+    {
+        const int m = material(wall);
+        return m == likeParticle ? particleMaterial : m;
+    }
     const std::string& name(int wall) const { return entries_[wall].name; }
 
     // Gap between the sphere and the wall (negative when touching); a

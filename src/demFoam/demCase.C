@@ -356,7 +356,7 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
             << (wedges_ ? "azimuthal wedges that follow the load" : "the processors' cells")
             << nl << endl;
     }
-    simulation_->system().setDecomposition(decomposition_.get());
+    simulation_->setDecomposition(decomposition_.get());
     restart();
     lastReport_.time = simulation_->system().time();
     lastReport_.steps = simulation_->system().stepCount();
@@ -758,7 +758,7 @@ void demCase::read()
         toVec3(finiteVector(dict, "gravity")), dt, skin
     );
 
-    // Fast particles' neighbour reach (System.H, neighbour list)
+    // Fast particles' neighbour reach (NeighbourList.H)
     if (dict.found("reachHorizonSteps"))
     {
         const label steps = dict.get<label>("reachHorizonSteps");
@@ -772,7 +772,7 @@ void demCase::read()
         system.setReachHorizonSteps(steps);
     }
 
-    // Resting particles not integrated (System.H, sleeping)
+    // Resting particles not integrated (Sleeping.H)
     if (dict.found("sleep"))
     {
         const dictionary& d = dict.subDict("sleep");

@@ -288,7 +288,7 @@ RunResult runTwoRanks
                 part.reset(wedges);
             }
             Decomposition decomposition(comm, *part);
-            sim.system().setDecomposition(&decomposition);
+            sim.setDecomposition(&decomposition);
             start(sim, stateFile, rank == 0);
             for (long n = 0; n < steps; ++n)
             {

@@ -86,7 +86,7 @@ void checkListedContacts(const System& system, Label watchedIds, ListCheck& c)
 {
     const ParticleStore& ps = system.particles();
     const PeriodicBoundary& periodic = system.periodic();
-    std::vector<System::ListedPair> listed = system.listedPairs();
+    std::vector<ListedPair> listed = system.listedPairs();
     c.duplicated += listed.size()
       - (std::unique(listed.begin(), listed.end()) - listed.begin());
     listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
@@ -116,7 +116,7 @@ void checkListedContacts(const System& system, Label watchedIds, ListCheck& c)
                   && (ps.id[i] >= watchedIds || ps.id[j] >= watchedIds);
                 const ImageShift s =
                     k < 0 ? ImageShift::Zero() : periodic.shift(k);
-                const System::ListedPair key
+                const ListedPair key
                 {
                     ps.id[i], ps.id[j], {{s.x(), s.y(), s.z()}}
                 };
@@ -208,7 +208,7 @@ double seamAgainstInside(double rolling)
 TEST(RotationalPeriodic, collisionAcrossTheSeamEqualsOneInsideTheSector)
 {
     // Without rolling friction the two agree to round-off. With it, the
-    // static rolling branch (System.H) is a threshold that round-off may
+    // static rolling branch (VelocityVerlet.H) is a threshold that round-off may
     // cross one step earlier or later: agreement to 1e-3.
     EXPECT_LT(seamAgainstInside(0.0), 1e-7);
     EXPECT_LT(seamAgainstInside(0.05), 1e-3);
@@ -405,7 +405,7 @@ TEST(RotationalPeriodic, restingBedShowsNoJumpInContactForcesAtTheSeam)
 
 TEST(RotationalPeriodic, everyLiveContactListedOnceWhileFastSpheresCrossTheSeam)
 {
-    // Fast particles reach ahead in the neighbour list (System.H) also
+    // Fast particles reach ahead in the neighbour list (NeighbourList.H) also
     // next to the cyclic faces, meeting the particles beyond a face through
     // their ghosts. Checked against all pairs over all images: a shower of
     // fast spheres falls along both faces of the sector, crossing them as

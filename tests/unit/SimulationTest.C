@@ -404,7 +404,7 @@ TEST(Sleeping, restingParticlesSleepWakeWhenHitAndChangeNothing)
 
 TEST(Sleeping, sleepingParticlesCarryNoLoad)
 {
-    // A step does no work for a resting particle (System.H): while a sphere
+    // A step does no work for a resting particle (Sleeping.H): while a sphere
     // dropped on the sleeping heap wakes some of it, every particle that
     // sleeps throughout carries no load (zero force and torque, as written
     // in its state), although the awake ones press on it.
@@ -490,7 +490,7 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
     {
         top = std::max(top, p.position[i].z() + p.radius[i]);
     }
-    // A shower of fast spheres (reaching ahead in the list, System.H) that
+    // A shower of fast spheres (reaching ahead in the list, NeighbourList.H) that
     // also hit each other.
     std::mt19937 random(5);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -518,7 +518,7 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
             continue;
         }
         ++checks;
-        std::vector<System::ListedPair> listed = sim.system().listedPairs();
+        std::vector<ListedPair> listed = sim.system().listedPairs();
         duplicated += listed.size()
           - (std::unique(listed.begin(), listed.end()) - listed.begin());
         listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
@@ -536,7 +536,7 @@ TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
                     continue;
                 }
                 ++live;
-                const System::ListedPair key
+                const ListedPair key
                 {
                     std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]),
                     {{0, 0, 0}}

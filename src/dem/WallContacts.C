@@ -1,0 +1,185 @@
+#include "WallContacts.H"
+#include "HertzMindlin.H"
+
+namespace dem
+{
+
+namespace
+{
+
+// A touch whose normal turned by more than this (60 degrees) is a new contact.
+constexpr double sameWallContactCosine = 0.5;
+
+} // namespace
+
+void WallContacts::findNearWalls
+(
+    const ParticleStore& p, const WallSet& walls, const NeighbourList& list
+)
+{
+    begin_.assign(p.nLocal, unsearched);
+    end_.assign(p.nLocal, unsearched);
+    nearWall_.clear();
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (!list.asleepAtBuild(i))
+        {
+            findNearWallsOf(i, p, walls, list);
+        }
+    }
+}
+
+void WallContacts::findNearWallsOf
+(
+    std::size_t i, const ParticleStore& p, const WallSet& walls,
+    const NeighbourList& list
+)
+{
+    // Within reach before the next build, when the particle has moved its
+    // reach at most since the build (a woken one has not moved yet).
+    begin_[i] = int(nearWall_.size());
+    for (int w = 0; w < walls.size(); ++w)
+    {
+        if (walls.gap(w, p.position[i], p.radius[i]) < list.reach(i))
+        {
+            nearWall_.push_back(w);
+        }
+    }
+    end_[i] = int(nearWall_.size());
+}
+
+void WallContacts::matchSlots(WallContactHistory& h)
+{
+    // This step's touches take last step's springs, then new touches the
+    // free slots; springs not matched are forgotten.
+    bool used[WallContactHistory::nSlots] = {};
+    for (Touch& t : touches_)
+    {
+        double best = sameWallContactCosine;
+        for (int s = 0; s < WallContactHistory::nSlots; ++s)
+        {
+            if (h.wall[s] == t.wall && !used[s])
+            {
+                const double c = h.normal[s].dot(t.touch.normal);
+                if (c > best)
+                {
+                    best = c;
+                    t.slot = s;
+                }
+            }
+        }
+        if (t.slot >= 0)
+        {
+            used[t.slot] = true;
+        }
+    }
+    for (Touch& t : touches_)
+    {
+        for (int s = 0; t.slot < 0 && s < WallContactHistory::nSlots; ++s)
+        {
+            if (!used[s])
+            {
+                used[s] = true;
+                t.slot = s;
+                h.wall[s] = t.wall;
+                h.tangentialOverlap[s].setZero();
+            }
+        }
+    }
+    for (int s = 0; s < WallContactHistory::nSlots; ++s)
+    {
+        if (!used[s])
+        {
+            h.wall[s] = -1;
+        }
+    }
+}
+
+void WallContacts::addForces
+(
+    ParticleStore& p,
+    const WallSet& walls,
+    const MaterialTable& materials,
+    const NeighbourList& list,
+    Sleeping& sleeping,
+    double dt
+)
+{
+    for (Vec3& f : wallForce_)
+    {
+        f.setZero();
+    }
+    for (const int i : sleeping.moving())
+    {
+        if (begin_[i] == unsearched)
+        {
+            findNearWallsOf(i, p, walls, list);
+        }
+        if (begin_[i] == end_[i])
+        {
+            continue;
+        }
+        touches_.clear();
+        for (int q = begin_[i]; q < end_[i]; ++q)
+        {
+            found_.clear();
+            walls.findTouches(nearWall_[q], p.position[i], p.radius[i], found_);
+            for (const WallTouch& t : found_)
+            {
+                touches_.push_back({nearWall_[q], t, -1});
+            }
+        }
+        WallContactHistory& h = p.wallHistory[i];
+        matchSlots(h);
+
+        const double ri = p.radius[i];
+        for (const Touch& t : touches_)
+        {
+            ContactKinematics k;
+            k.normal = Plain3(t.touch.normal);
+            k.overlap = t.touch.overlap;
+            k.effectiveRadius = ri;
+            k.effectiveMass = p.mass[i];
+            k.armI = ri;
+            k.armJ = 0;
+            k.rollingArm = ri;
+            k.contactVelocity = Plain3
+            (
+                p.velocity[i] - ri*p.angularVelocity[i].cross(t.touch.normal)
+            );
+            k.relativeSpin = Plain3(p.angularVelocity[i]);
+
+            Plain3 spring = t.slot >= 0
+              ? Plain3(h.tangentialOverlap[t.slot]) : Plain3::zero();
+            if (t.slot >= 0)
+            {
+                h.normal[t.slot] = t.touch.normal;
+            }
+            ContactLoad load;
+            hertzMindlin
+            (
+                materials.pair
+                (
+                    p.material[i], walls.materialMeeting(t.wall, p.material[i])
+                ),
+                k, dt, spring, load
+            );
+            if (t.slot >= 0)
+            {
+                h.tangentialOverlap[t.slot] = spring.vec();
+            }
+            if (sleeping.enabled())
+            {
+                sleeping.noteWallContact(i);
+            }
+            const Vec3 force = load.forceOnI.vec();
+            p.force[i] += force;
+            p.torque[i] += load.torqueOnI.vec();
+            p.rollingTorque[i] += load.rollingTorqueOnI.vec();
+            p.rollingLimit[i] += load.rollingLimit;
+            wallForce_[t.wall] -= force;
+        }
+    }
+}
+
+} // namespace dem

@@ -1,0 +1,78 @@
+// The particle-wall contacts of a DEM system: which walls each particle may
+// touch before the next neighbour-list build, and each step's contact
+// forces with their tangential springs (doc/theory.md §2 contact law).
+//
+// A particle's wall contacts keep their springs in its wall history
+// (ParticleStore::wallHistory, a few slots): a touch is the same contact as
+// last step's if it is on the same wall and its normal turned by less than
+// 60 degrees (it slid onto a neighbouring facet, or rolled over an edge); a
+// larger turn is a new contact, a slot not matched is freed.
+//
+// The walls near a particle are those within its reach (NeighbourList.H) at
+// the build. A particle asleep at the build cannot reach a wall before it
+// wakes: its walls are found when it first moves, so a build costs nothing
+// for a resting bed.
+#pragma once
+
+#include "Material.H"
+#include "NeighbourList.H"
+#include "ParticleStore.H"
+#include "Sleeping.H"
+#include "WallSet.H"
+#include "WallTouch.H"
+
+#include <vector>
+
+namespace dem
+{
+
+class WallContacts
+{
+public:
+    explicit WallContacts(int nWalls = 0)
+    :
+        wallForce_(nWalls, Vec3::Zero())
+    {}
+
+    // After a neighbour-list build.
+    void findNearWalls(const ParticleStore& p, const WallSet& walls, const NeighbourList& list);
+
+    // Adds the wall contacts' loads to the moving particles (noting each
+    // touch when sleeping is on).
+    void addForces
+    (
+        ParticleStore& p,
+        const WallSet& walls,
+        const MaterialTable& materials,
+        const NeighbourList& list,
+        Sleeping& sleeping,
+        double dt
+    );
+
+    // Total force of the particles on each wall in the last evaluation.
+    const std::vector<Vec3>& wallForces() const { return wallForce_; }
+
+private:
+    // Walls of local particle i: nearWall_[begin_[i] .. end_[i]),
+    // `unsearched` until it first moves if it was asleep at the build.
+    static constexpr int unsearched = -1;
+    std::vector<int> begin_;
+    std::vector<int> end_;
+    std::vector<int> nearWall_;
+    void findNearWallsOf(std::size_t i, const ParticleStore& p, const WallSet& walls, const NeighbourList& list);
+
+    struct Touch
+    {
+        int wall;
+        WallTouch touch;
+        int slot;
+    };
+    std::vector<Touch> touches_;        // scratch: one particle's touches
+    std::vector<WallTouch> found_;      // scratch: on one wall
+    // Gives the touches their history slots.
+    void matchSlots(WallContactHistory& h);
+
+    std::vector<Vec3> wallForce_;
+};
+
+} // namespace dem
