@@ -192,6 +192,10 @@ void Simulation::drainAndCheck()
     std::vector<int> owned;
     if (sinkOpened)
     {
+        // What a sink takes from a resting bed, the particles below it no
+        // longer carry: they wake and settle again (asleep, they would keep
+        // the overlaps of their former load, and press on the walls with it).
+        system_.wakeAll();
         for (std::size_t i = 0; i < p.nLocal; ++i)
         {
             if (!p.isHalo(i))

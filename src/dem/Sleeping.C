@@ -112,6 +112,22 @@ std::vector<int> Sleeping::wakeHit(ParticleStore& p)
     return woken;
 }
 
+std::size_t Sleeping::wakeAll(ParticleStore& p)
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (asleep(p, i) && !p.isHalo(i))
+        {
+            p.asleep[i] = 0;
+            p.quietSteps[i] = 0;
+            clearLoad(p, int(i));
+            ++n;
+        }
+    }
+    return n;
+}
+
 void Sleeping::putQuietToSleep(ParticleStore& p, std::vector<int> woken)
 {
     const double limit2 = settings_.speed*settings_.speed;

@@ -9,6 +9,9 @@
 // ContactHistory.H), so a resting bed costs no work in a step. A contact of
 // a sleeping particle with an awake one whose contact point moves faster
 // than `wakeSpeed` wakes it at the end of the step; it restarts from rest.
+// A sink that opens wakes every particle (Simulation.C): what it takes away
+// the particles below no longer carry, and asleep they would keep the
+// overlaps of their former load.
 //
 // The moving particles (the owned ones awake at the start of a step; halo
 // copies of a decomposed run are listed apart) are kept from step to step,
@@ -71,6 +74,9 @@ public:
     // in the order they were hit; then, once their contacts are listed, puts the moving and
     // the woken particles that have been quiet long enough to sleep.
     std::vector<int> wakeHit(ParticleStore& p);
+    // Wakes every owned sleeping particle (their loads zeroed); returns
+    // how many.
+    std::size_t wakeAll(ParticleStore& p);
     void putQuietToSleep(ParticleStore& p, std::vector<int> woken);
 
 private:

@@ -65,6 +65,19 @@ void System::dropList()
     particles_.clearGhosts();
 }
 
+void System::wakeAll()
+{
+    // The list is made anew with the woken particles' contacts, their
+    // springs from the dormant store, and their loads before the next kick.
+    if (sleeping_.enabled())
+    {
+        dropList();
+        sleeping_.wakeAll(particles_);
+        sleeping_.listMoving(particles_);
+        forcesValid_ = false;
+    }
+}
+
 void System::addParticle
 (
     Label id,
@@ -450,6 +463,26 @@ double System::elasticEnergy() const
         }
     }
     return energy;
+}
+
+std::vector<Vec3> System::wallLoads() const
+{
+    std::vector<Vec3> load = wallContacts_.wallForces();
+    if (sleeping_.enabled())
+    {
+        const ParticleStore& p = particles_;
+        std::vector<char> resting(p.nLocal, 1);
+        for (const int i : sleeping_.moving())
+        {
+            resting[i] = 0;
+        }
+        for (const int i : sleeping_.halo())
+        {
+            resting[i] = 0;
+        }
+        wallContacts_.addRestingLoads(p, walls_, materials_, resting, load);
+    }
+    return load;
 }
 
 double System::potentialEnergy() const

@@ -118,6 +118,10 @@ public:
         sleeping_.listMoving(particles_);
     }
     const SleepSettings& sleep() const { return sleeping_.settings(); }
+    // Wakes every sleeping particle: their contacts are evaluated again
+    // from the next step on (a sink that opens under a resting bed takes
+    // away load the particles below still carry in their overlaps).
+    void wakeAll();
     std::size_t nAsleep() const { return sleeping_.nAsleep(particles_); }
 
     // The particles the last step integrated, ascending local indices: the
@@ -155,8 +159,11 @@ public:
     double elasticEnergy() const;
     // Gravitational potential energy -m g.x of the local particles.
     double potentialEnergy() const;
-    // Total force of the particles on each wall in the last step.
-    const std::vector<Vec3>& wallForces() const { return wallContacts_.wallForces(); }
+    // Total force of the particles owned here on each wall: the last
+    // step's contact forces of the moving particles and, with sleeping,
+    // the resting loads of the sleeping ones, whose contacts are not
+    // evaluated (WallContacts::addRestingLoads).
+    std::vector<Vec3> wallLoads() const;
 
     // Tangential springs of the particle-particle contacts, for restart
     // files (ContactHistory.H).

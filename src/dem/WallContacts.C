@@ -48,6 +48,28 @@ void WallContacts::findNearWallsOf
     end_[i] = int(nearWall_.size());
 }
 
+int WallContacts::continuedSlot
+(
+    const WallContactHistory& h, int wall, const Vec3& normal, const bool* used
+)
+{
+    int slot = -1;
+    double best = sameWallContactCosine;
+    for (int s = 0; s < WallContactHistory::nSlots; ++s)
+    {
+        if (h.wall[s] == wall && !used[s])
+        {
+            const double c = h.normal[s].dot(normal);
+            if (c > best)
+            {
+                best = c;
+                slot = s;
+            }
+        }
+    }
+    return slot;
+}
+
 void WallContacts::matchSlots(WallContactHistory& h)
 {
     // This step's touches take last step's springs, then new touches the
@@ -55,19 +77,7 @@ void WallContacts::matchSlots(WallContactHistory& h)
     bool used[WallContactHistory::nSlots] = {};
     for (Touch& t : touches_)
     {
-        double best = sameWallContactCosine;
-        for (int s = 0; s < WallContactHistory::nSlots; ++s)
-        {
-            if (h.wall[s] == t.wall && !used[s])
-            {
-                const double c = h.normal[s].dot(t.touch.normal);
-                if (c > best)
-                {
-                    best = c;
-                    t.slot = s;
-                }
-            }
-        }
+        t.slot = continuedSlot(h, t.wall, t.touch.normal, used);
         if (t.slot >= 0)
         {
             used[t.slot] = true;
@@ -178,6 +188,59 @@ void WallContacts::addForces
             p.rollingTorque[i] += load.rollingTorqueOnI.vec();
             p.rollingLimit[i] += load.rollingLimit;
             wallForce_[t.wall] -= force;
+        }
+    }
+}
+
+void WallContacts::addRestingLoads
+(
+    const ParticleStore& p,
+    const WallSet& walls,
+    const MaterialTable& materials,
+    const std::vector<char>& resting,
+    std::vector<Vec3>& load
+) const
+{
+    std::vector<WallTouch> found;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (!resting[i])
+        {
+            continue;
+        }
+        const WallContactHistory& h = p.wallHistory[i];
+        bool used[WallContactHistory::nSlots] = {};
+        for (int w = 0; w < walls.size(); ++w)
+        {
+            found.clear();
+            walls.findTouches(w, p.position[i], p.radius[i], found);
+            for (const WallTouch& t : found)
+            {
+                const int slot = continuedSlot(h, w, t.normal, used);
+                if (slot >= 0)
+                {
+                    used[slot] = true;
+                }
+                ContactKinematics k;
+                k.normal = Plain3(t.normal);
+                k.overlap = t.overlap;
+                k.effectiveRadius = p.radius[i];
+                k.effectiveMass = p.mass[i];
+                k.armI = p.radius[i];
+                k.armJ = 0;
+                k.rollingArm = p.radius[i];
+                k.contactVelocity = Plain3::zero();
+                k.relativeSpin = Plain3::zero();
+                Plain3 spring = slot >= 0
+                  ? Plain3(h.tangentialOverlap[slot]) : Plain3::zero();
+                ContactLoad contact;
+                hertzMindlin
+                (
+                    materials.pair(p.material[i], walls.materialMeeting(w, p.material[i])),
+                    k, 0, spring, contact
+                );
+                load[w] -= contact.forceOnI.vec();
+            }
         }
     }
 }

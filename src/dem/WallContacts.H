@@ -49,8 +49,23 @@ public:
         double dt
     );
 
-    // Total force of the particles on each wall in the last evaluation.
+    // Total force of the moving particles on each wall in the last
+    // evaluation.
     const std::vector<Vec3>& wallForces() const { return wallForce_; }
+
+    // Adds to `load` (per wall) the force each flagged local particle puts
+    // on the walls as it rests: the elastic normal force of its overlap
+    // and its stored tangential spring, capped by friction; no damping, as
+    // it does not move. For the sleeping particles, whose contacts are not
+    // evaluated.
+    void addRestingLoads
+    (
+        const ParticleStore& p,
+        const WallSet& walls,
+        const MaterialTable& materials,
+        const std::vector<char>& resting,
+        std::vector<Vec3>& load
+    ) const;
 
 private:
     // Walls of local particle i: nearWall_[begin_[i] .. end_[i]),
@@ -71,6 +86,9 @@ private:
     std::vector<WallTouch> found_;      // scratch: on one wall
     // Gives the touches their history slots.
     void matchSlots(WallContactHistory& h);
+    // The slot of h that a touch of `wall` with `normal` continues (-1:
+    // none), among those not `used`.
+    static int continuedSlot(const WallContactHistory& h, int wall, const Vec3& normal, const bool* used);
 
     std::vector<Vec3> wallForce_;
 };

@@ -11,6 +11,7 @@
 #include "sigFpe.H"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace Foam
@@ -1014,6 +1015,7 @@ void demCase::write() const
             << "time " << runTime_.timeName() << " not written: " << e.what()
             << exit(FatalError);
     }
+    writeWallLoads();
     if (cloud_)
     {
         dem::System& system = simulation_->system();
@@ -1034,6 +1036,65 @@ void demCase::write() const
                 << " not in the cloud " << cloud_->name() << endl;
         }
     }
+}
+
+
+void demCase::writeWallLoads() const
+{
+    // Summed over the processors: each holds its owned particles' loads.
+    const dem::System& system = simulation_->system();
+    const std::vector<dem::Vec3> local = system.wallLoads();
+    const dem::WallSet& walls = system.walls();
+    List<vector> load(walls.size());
+    forAll(load, w)
+    {
+        load[w] = vector(local[w].x(), local[w].y(), local[w].z());
+    }
+    Pstream::listCombineGather(load, plusEqOp<vector>());
+    const scalar mass =
+        returnReduce(system.particles().totalMass(), sumOp<scalar>());
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const dem::Vec3& g = system.gravity();
+    const scalar weight = mass*g.norm();
+    const vector down =
+        g.norm() > 0 ? vector(g.x(), g.y(), g.z())/g.norm() : vector::zero;
+    const fileName dir = runTime_.path()/"postProcessing"/"demWallLoads"
+        /runTime_.timeName(runTime_.startTime().value());
+    const fileName csv = dir/"wallLoads.csv";
+    const bool fresh = !isFile(csv);
+    mkDir(dir);
+    std::ofstream out(csv.c_str(), std::ios::app);
+    if (fresh)
+    {
+        out << "time_s,wall,Fx_N,Fy_N,Fz_N,weightShare\n";
+    }
+    out.precision(8);
+    std::ostringstream line;
+    line.precision(4);
+    line<< "DEM: loads on the walls (N, share of the particles' weight "
+        << weight << " N):";
+    forAll(load, w)
+    {
+        // (+ 0: no "-0" for a wall without load)
+        const scalar share = (weight > 0 ? (load[w] & down)/weight : 0) + 0.0;
+        out << runTime_.value() << ',' << walls.name(w) << ','
+            << load[w].x() << ',' << load[w].y() << ',' << load[w].z() << ','
+            << share << '\n';
+        if (mag(load[w]) > 0)
+        {
+            line<< ' ' << walls.name(w) << ' ' << mag(load[w]) << " ("
+                << 100*share << "%)";
+        }
+    }
+    if (!out)
+    {
+        FatalErrorInFunction
+            << csv << " could not be written" << exit(FatalError);
+    }
+    Info<< line.str().c_str() << endl;
 }
 
 
@@ -1248,6 +1309,46 @@ void demCase::runAlone(Time& runTime)
     {
         report(Info);   // the end, when it is no write time
     }
+    reportStillMoving(Info);
+}
+
+
+void demCase::reportStillMoving(Ostream& os) const
+{
+    // 0.1 m/s is half of sqrt(g d) for 5 mm: a particle this slow can no
+    // longer climb over its neighbour, so the burden's shape is settled.
+    const scalar settledSpeed = 0.1;
+    const dem::ParticleStore& p = simulation_->system().particles();
+    label moving = 0;
+    scalar fastest = 0;
+    for (std::size_t i = 0; i < p.nLocal; ++i)
+    {
+        if (p.isHalo(i))
+        {
+            continue;
+        }
+        const scalar speed = p.velocity[i].norm();
+        moving += speed > settledSpeed;
+        fastest = max(fastest, speed);
+    }
+    reduce(moving, sumOp<label>());
+    reduce(fastest, maxOp<scalar>());
+    std::ostringstream line;
+    line.precision(3);
+    if (moving == 0)
+    {
+        line<< "DEM: at the end every particle is slower than "
+            << settledSpeed << " m/s (fastest " << fastest
+            << " m/s): the burden is at rest";
+    }
+    else
+    {
+        line<< "DEM: at the end " << moving << " particles still move faster"
+            << " than " << settledSpeed << " m/s (fastest " << fastest
+            << " m/s): the burden is not yet at rest; a later endTime lets"
+            << " them settle (a run continues from its last written time)";
+    }
+    os  << line.str().c_str() << endl;
 }
 
 } // End namespace Foam

@@ -102,6 +102,11 @@ class demCase
     //  processors' ones.
     std::vector<std::string> stateFiles(bool& whole) const;
     void updatePvd() const;
+    //- Appends the loads on the walls now to
+    //  postProcessing/demWallLoads/<start time>/wallLoads.csv and logs them.
+    void writeWallLoads() const;
+    //- How many particles still move (faster than 0.1 m/s) at the end.
+    void reportStillMoving(Ostream& os) const;
 
 public:
 
@@ -122,7 +127,7 @@ public:
     void evolveTo(double t);
 
     //- Writes demState and particles (.vtp, and the cloud given a mesh)
-    //  into the current time folder.
+    //  into the current time folder, and the loads on the walls.
     void write() const;
 
     //- One log line: simulated time, particles, steps/s, dt as % of the

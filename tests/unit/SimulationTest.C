@@ -471,6 +471,34 @@ TEST(Sleeping, sleepingParticlesCarryNoLoad)
     EXPECT_GT(pressedOn, 0u) << "awake particles pressed on sleeping ones";
 }
 
+TEST(Sleeping, restingHeapWeighsOnTheFloorAsleepOrAwake)
+{
+    // At rest the floor carries the heap's whole weight (statics). Asleep,
+    // the particles' wall contacts are not evaluated; System::wallLoads
+    // then adds their resting loads (the elastic force of their overlaps
+    // and their springs), so the floor's load is the same: within 1%.
+    for (const bool sleeping : {false, true})
+    {
+        Simulation sim = heapPour(sleeping);
+        while (sim.system().time() < 3.0)
+        {
+            sim.step();
+        }
+        const ParticleStore& p = sim.system().particles();
+        if (sleeping)
+        {
+            ASSERT_GT(sim.system().nAsleep(), 0.9*p.nLocal);
+        }
+        const double weight = p.totalMass()*9.81;
+        const Vec3 floorLoad = sim.system().wallLoads()[0];
+        std::cout << "    sleeping " << sleeping << ": floor load "
+                  << -floorLoad.z()/weight << " of the weight " << weight
+                  << " N\n";
+        EXPECT_NEAR(-floorLoad.z()/weight, 1, 0.01) << "sleeping " << sleeping;
+        EXPECT_LT(std::hypot(floorLoad.x(), floorLoad.y()), 0.01*weight);
+    }
+}
+
 TEST(Sleeping, everyLiveContactListedOnceWhileParticlesWake)
 {
     // Contacts between two sleeping particles leave the neighbour list
