@@ -18,9 +18,7 @@ import shutil
 import sys
 import zlib
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "../../../tests/cases/common"))
-from demState import COLUMNS, HEADER, case_tables, foam_dict, verified_text  # noqa: E402
+from demState import COLUMNS, HEADER, case_tables, foam_dict, verified_text  # (src/python, etc/bashrc)
 
 
 def vector(text):

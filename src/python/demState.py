@@ -1,5 +1,7 @@
-"""Reader and writer of burdenFoam's DEM state files (src/dem/Simulation.C,
-version 2), and the case tables a state is checked against.
+"""The one reader (and writer) of burdenFoam's DEM state files
+(src/dem/Simulation.C, version 2) in Python, used by burdenAnalysis, the
+case tests and the benchmarks, and the case tables a state is checked
+against. On PYTHONPATH once etc/bashrc is sourced: `import demState`.
 
 A state names its materials (with density) and size classes, which
 processor's part of how many it is, and its particle columns, and ends with
@@ -8,9 +10,9 @@ the CRC-32 of everything before the checksum line: the reader checks it.
 import gzip
 import math
 import os
-import re
-import subprocess
 import zlib
+
+from foamDictionary import foam_dict  # noqa: F401 (case_tables; callers use it too)
 
 HEADER = "burdenFoamDemState 2"
 COLUMNS = ("id material sizeClass radius x y z vx vy vz wx wy wz fx fy fz tx ty tz"
@@ -23,21 +25,77 @@ class StateError(ValueError):
 
 
 def verified_text(path):
-    """The lines of a state before its checksum line, checked against it."""
+    """The lines of a state before its checksum line, checked against it
+    (gzip-compressed or not)."""
+    if not os.path.isfile(path):
+        raise StateError(f"DEM state file '{path}' not found")
     with open(path, "rb") as f:
         data = f.read()
     if data[:2] == b"\x1f\x8b":     # written with writeCompression on
-        data = gzip.decompress(data)
+        try:
+            data = gzip.decompress(data)
+        except (OSError, EOFError) as error:
+            raise StateError(f"'{path}': compressed DEM state cannot be read "
+                             f"({error}): cut short or damaged")
     if not data.startswith(HEADER.encode() + b"\n"):
-        raise StateError(f"{path}: not a burdenFoam DEM state of version 2")
+        raise StateError(f"'{path}' is not a burdenFoam DEM state of version 2 "
+                         f"(first line is not '{HEADER}')")
     cut = data.rfind(b"\nchecksum ")
-    if cut < 0:
-        raise StateError(f"{path}: no checksum line (cut short?)")
-    body = data[:cut + 1]
-    stored = int(data[cut + 10:].split()[0], 16)
-    if zlib.crc32(body) != stored:
-        raise StateError(f"{path}: checksum does not match the contents")
-    return body.decode().split("\n")
+    try:
+        stored = int(data[cut + 10:].split()[0], 16) if cut >= 0 else None
+    except (ValueError, IndexError):
+        stored = None
+    if stored is None or zlib.crc32(data[:cut + 1]) != stored:
+        raise StateError(f"'{path}': checksum missing or wrong: the file is "
+                         "cut short, or was changed after it was written")
+    return data[:cut + 1].decode().split("\n")
+
+
+def read_arrays(path):
+    """The particles as numpy arrays id, material, sizeClass, radius, x, y,
+    z, speed, with the state's own tables: densities and materialNames (by
+    material index), classNames (by size class index)."""
+    import numpy as np
+    lines = verified_text(path)
+    try:
+        k = 4
+        n_mat = int(lines[k].split()[1])
+        mat_rows = [line.split() for line in lines[k + 1:k + 1 + n_mat]]
+        densities = [float.fromhex(t[2]) for t in mat_rows]
+        material_names = [t[0] for t in mat_rows]
+        k += 1 + n_mat
+        n_cls = int(lines[k].split()[1])
+        class_names = [line.split()[0] for line in lines[k + 1:k + 1 + n_cls]]
+        k += 1 + n_cls + 1
+        if not lines[k].startswith("particles "):
+            raise ValueError("no 'particles' line after the tables")
+        n = int(lines[k].split()[1])
+        rows = lines[k + 1:k + 1 + n]
+        if len(rows) < n:
+            raise ValueError("file ends before the last particle")
+        ids = np.empty(n, dtype=np.int64)
+        mat = np.empty(n, dtype=np.int64)
+        cls = np.empty(n, dtype=np.int64)
+        h = np.empty((n, 7))
+        fromhex = float.fromhex
+        for j, line in enumerate(rows):
+            t = line.split()
+            ids[j], mat[j], cls[j] = int(t[0]), int(t[1]), int(t[2])
+            h[j] = [fromhex(v) for v in t[3:10]]
+    except (ValueError, IndexError) as e:
+        raise StateError(f"'{path}': cannot read the particles ({e})")
+    if n and (mat.min() < 0 or mat.max() >= len(densities)):
+        raise StateError(f"'{path}': a particle's material index is not in "
+                         f"the state's {len(densities)} materials")
+    if n and class_names and (cls.min() < 0 or cls.max() >= len(class_names)):
+        raise StateError(f"'{path}': a particle's size class index "
+                         f"{int(cls.max())} is not in the state's "
+                         f"{len(class_names)} size classes")
+    return {"id": ids, "material": mat, "sizeClass": cls, "radius": h[:, 0],
+            "x": h[:, 1], "y": h[:, 2], "z": h[:, 3],
+            "speed": np.sqrt((h[:, 4:7]**2).sum(axis=1)),
+            "densities": densities, "materialNames": material_names,
+            "classNames": class_names}
 
 
 def read_state(path):
@@ -79,35 +137,6 @@ def read_state(path):
 
 def read_particles(path):
     return read_state(path)["particles"]
-
-
-def foam_dict(path):
-    """An OpenFOAM dictionary file as nested Python dicts of strings, read
-    through `foamDictionary -expand` (#include, $variables and #eval done by
-    OpenFOAM itself)."""
-    text = subprocess.run(["foamDictionary", "-precision", "17", "-expand", path], check=True,
-                          capture_output=True, text=True).stdout
-    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
-    text = re.sub(r"//[^\n]*", " ", text)
-    root, stack, current, word = {}, [], None, ""
-    current = root
-    for ch in text:
-        if ch == "{":
-            child = {}
-            current[word.strip()] = child
-            stack.append(current)
-            current, word = child, ""
-        elif ch == "}":
-            current, word = stack.pop(), ""
-        elif ch == ";":
-            parts = word.split(None, 1)
-            if parts:
-                current[parts[0]] = parts[1].strip() if len(parts) == 2 else ""
-            word = ""
-        else:
-            word += ch
-    root.pop("", None)
-    return root
 
 
 def case_tables(case):
