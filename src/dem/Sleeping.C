@@ -65,21 +65,6 @@ void Sleeping::startContacts(std::size_t nLocal)
     wakeRequests_.clear();
 }
 
-void Sleeping::noteContact
-(
-    const ParticleStore& p, int i, int j, double contactSpeed2
-)
-{
-    const int ownerJ = p.ownerOf(j);
-    touching_[i] = 1;
-    touching_[ownerJ] = 1;
-    const double wake = settings_.wakeSpeed;
-    if (p.asleep[i] != p.asleep[ownerJ] && contactSpeed2 > wake*wake)
-    {
-        wakeRequests_.push_back(p.asleep[i] ? i : ownerJ);
-    }
-}
-
 namespace
 {
 

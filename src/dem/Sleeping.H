@@ -64,9 +64,19 @@ public:
 
     // Contacts of a force evaluation (with sleeping on): started, then
     // noted one by one (contactSpeed2: the squared speed of the contact
-    // point).
+    // point; inline: it runs for every touching pair).
     void startContacts(std::size_t nLocal);
-    void noteContact(const ParticleStore& p, int i, int j, double contactSpeed2);
+    void noteContact(const ParticleStore& p, int i, int j, double contactSpeed2)
+    {
+        const int ownerJ = p.ownerOf(j);
+        touching_[i] = 1;
+        touching_[ownerJ] = 1;
+        const double wake = settings_.wakeSpeed;
+        if (p.asleep[i] != p.asleep[ownerJ] && contactSpeed2 > wake*wake)
+        {
+            wakeRequests_.push_back(p.asleep[i] ? i : ownerJ);
+        }
+    }
     void noteWallContact(int i) { touching_[i] = 1; }
 
     // At the end of a step, in this order: wakes the particles hit fast

@@ -10,6 +10,31 @@ namespace
 // A touch whose normal turned by more than this (60 degrees) is a new contact.
 constexpr double sameWallContactCosine = 0.5;
 
+// Particle i touching a wall (walls do not move).
+ContactKinematics wallKinematics(const ParticleStore& p, int i, const WallTouch& t)
+{
+    const double ri = p.radius[i];
+    ContactKinematics k;
+    k.normal = Plain3(t.normal);
+    k.overlap = t.overlap;
+    k.effectiveRadius = ri;
+    k.effectiveMass = p.mass[i];
+    k.armI = ri;
+    k.armJ = 0;
+    k.rollingArm = ri;
+    k.contactVelocity = Plain3(p.velocity[i] - ri*p.angularVelocity[i].cross(t.normal));
+    k.relativeSpin = Plain3(p.angularVelocity[i]);
+    return k;
+}
+
+const PairCoefficients& wallPair
+(
+    const MaterialTable& materials, const WallSet& walls, int wall, int material
+)
+{
+    return materials.pair(material, walls.materialMeeting(wall, material));
+}
+
 } // namespace
 
 void WallContacts::findNearWalls
@@ -142,23 +167,9 @@ void WallContacts::addForces
         WallContactHistory& h = p.wallHistory[i];
         matchSlots(h);
 
-        const double ri = p.radius[i];
         for (const Touch& t : touches_)
         {
-            ContactKinematics k;
-            k.normal = Plain3(t.touch.normal);
-            k.overlap = t.touch.overlap;
-            k.effectiveRadius = ri;
-            k.effectiveMass = p.mass[i];
-            k.armI = ri;
-            k.armJ = 0;
-            k.rollingArm = ri;
-            k.contactVelocity = Plain3
-            (
-                p.velocity[i] - ri*p.angularVelocity[i].cross(t.touch.normal)
-            );
-            k.relativeSpin = Plain3(p.angularVelocity[i]);
-
+            const ContactKinematics k = wallKinematics(p, i, t.touch);
             Plain3 spring = t.slot >= 0
               ? Plain3(h.tangentialOverlap[t.slot]) : Plain3::zero();
             if (t.slot >= 0)
@@ -166,14 +177,7 @@ void WallContacts::addForces
                 h.normal[t.slot] = t.touch.normal;
             }
             ContactLoad load;
-            hertzMindlin
-            (
-                materials.pair
-                (
-                    p.material[i], walls.materialMeeting(t.wall, p.material[i])
-                ),
-                k, dt, spring, load
-            );
+            hertzMindlin(wallPair(materials, walls, t.wall, p.material[i]), k, dt, spring, load);
             if (t.slot >= 0)
             {
                 h.tangentialOverlap[t.slot] = spring.vec();
@@ -221,23 +225,15 @@ void WallContacts::addRestingLoads
                 {
                     used[slot] = true;
                 }
-                ContactKinematics k;
-                k.normal = Plain3(t.normal);
-                k.overlap = t.overlap;
-                k.effectiveRadius = p.radius[i];
-                k.effectiveMass = p.mass[i];
-                k.armI = p.radius[i];
-                k.armJ = 0;
-                k.rollingArm = p.radius[i];
-                k.contactVelocity = Plain3::zero();
-                k.relativeSpin = Plain3::zero();
+                // (a sleeping particle is at rest: no damping, no spring
+                // increment, as a step of length 0)
                 Plain3 spring = slot >= 0
                   ? Plain3(h.tangentialOverlap[slot]) : Plain3::zero();
                 ContactLoad contact;
                 hertzMindlin
                 (
-                    materials.pair(p.material[i], walls.materialMeeting(w, p.material[i])),
-                    k, 0, spring, contact
+                    wallPair(materials, walls, w, p.material[i]),
+                    wallKinematics(p, int(i), t), 0, spring, contact
                 );
                 load[w] -= contact.forceOnI.vec();
             }
