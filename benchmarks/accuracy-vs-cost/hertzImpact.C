@@ -1,10 +1,13 @@
 // accuracy-vs-cost: the Hertz impact of a 5 mm DRI sphere on the steel
 // floor (the materials of doc/theory.md §2, tests/unit/TestScenes.H) at DEM time
-// steps of 1-40% of its Rayleigh time T_R (src/dem/TimeStep.H).
+// steps of 1-40% of its Rayleigh time T_R and at the default step of
+// dem::stepRule (src/dem/TimeStep.H).
 //
 // For each step, as a fraction of T_R, one CSV line:
-//   restitution error  max over v0 = 1, 3, 7 m/s of |e_achieved - e|/e for
-//                      e = 0.5 (achieved: rebound over impact speed)
+//   restitution error  max over v0 = 1, 3, 7 m/s and over 10 start phases
+//                      of the contact within a step of |e_achieved - e|/e,
+//                      for e = 0.5 and for e = 0.1 (achieved: rebound over
+//                      impact speed)
 //   contact time error max over the same speeds of |t - t_H|/t_H, e = 1
 //                      (elastic), t_H = 2.868 (m*^2/(R* E*^2 v0))^(1/5);
 //                      t from the first to the last step in contact, each
@@ -17,6 +20,7 @@
 //
 // Usage: hertzImpact > hertzImpact.csv
 #include "TestScenes.H"
+#include "TimeStep.H"
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +38,9 @@ struct Impact
     double maxOverlap;
 };
 
-Impact impact(double e, double r, double v0, double dt)
+// The sphere starts `phase` of a step beyond the step at which the kick
+// window of its contact first reaches the floor.
+Impact impact(double e, double r, double v0, double dt, double phase)
 {
     const Material p = test::dri(e), w = test::steel(e);
     System system
@@ -42,8 +48,7 @@ Impact impact(double e, double r, double v0, double dt)
         test::particleAndWall(p, w), test::floorOnly(1), PeriodicBoundary(),
         Vec3::Zero(), dt, 0.1*r
     );
-    // Placed so that contact begins a fraction of a step after the start
-    const double gap = 0.37*v0*dt;
+    const double gap = (2 + phase)*v0*dt;
     system.addParticle
     (
         0, Vec3(0, 0, r + gap), Vec3(0, 0, -v0), Vec3::Zero(), r, 0, 0
@@ -95,17 +100,29 @@ int main()
 
     // The first system builds the damping calibration once (0.1 s): not
     // part of any impact's cost
-    impact(0.5, r, 1, 0.2*tR);
+    impact(0.5, r, 1, 0.2*tR, 0);
+    impact(0.1, r, 1, 0.2*tR, 0);
+    const double defaultStep = stepRule
+    (
+        test::particleAndWall(test::dri(0.5), test::steel(0.5)),
+        {{"d5", 2*r, 1.0, 0}}, 7
+    ).defaultStep;
 
     std::printf
     (
         "rayleighPercent,stepsPerContact7,restitutionError,"
-        "contactTimeError,overlapError,secondsPer1000Impacts\n"
+        "restitutionError0.1,contactTimeError,overlapError,"
+        "secondsPer1000Impacts\n"
     );
-    for (const double percent : {1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 40.0})
+    const double defaultPercent = 100*defaultStep/tR;
+    for
+    (
+        const double percent
+      : {1.0, 2.0, 5.0, 10.0, defaultPercent, 20.0, 30.0, 40.0}
+    )
     {
         const double dt = percent/100*tR;
-        double eError = 0, tError = 0, dError = 0;
+        double eError = 0, eError01 = 0, tError = 0, dError = 0;
         int impacts = 0;
         const auto begin = std::chrono::steady_clock::now();
         double seconds = 0;
@@ -113,9 +130,20 @@ int main()
         {
             for (const double v0 : speeds)
             {
-                const Impact damped = impact(0.5, r, v0, dt);
-                const Impact elastic = impact(1, r, v0, dt);
-                eError = std::max(eError, std::abs(damped.restitution - 0.5)/0.5);
+                for (int k = 0; k < 10; ++k)
+                {
+                    const double phase = 0.1*k + 0.05;
+                    eError = std::max(eError, std::abs
+                    (
+                        impact(0.5, r, v0, dt, phase).restitution/0.5 - 1
+                    ));
+                    eError01 = std::max(eError01, std::abs
+                    (
+                        impact(0.1, r, v0, dt, phase).restitution/0.1 - 1
+                    ));
+                }
+                impacts += 20;
+                const Impact elastic = impact(1, r, v0, dt, 0.37);
                 tError = std::max
                 (
                     tError,
@@ -127,7 +155,7 @@ int main()
                     std::abs(elastic.maxOverlap - hertzOverlap(v0))
                    /hertzOverlap(v0)
                 );
-                impacts += 2;
+                impacts += 1;
             }
             seconds = std::chrono::duration<double>
             (
@@ -136,8 +164,8 @@ int main()
         }
         std::printf
         (
-            "%g,%.4g,%.4g,%.4g,%.4g,%.4g\n", percent, hertzTime(7)/dt, eError,
-            tError, dError, 1000*seconds/impacts
+            "%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", percent, hertzTime(7)/dt,
+            eError, eError01, tError, dError, 1000*seconds/impacts
         );
     }
     return 0;

@@ -12,8 +12,47 @@
 //                clamped so that the normal force is never attractive; beta
 //                is calibrated so this clamped contact rebounds with the set
 //                e (RestitutionCalibration.H).
+//                Integrated over the step (doc/theory.md §2, "the contact
+//                over a step"): velocity Verlet applies the force sampled
+//                at the positions for the whole kick around them, so the
+//                damping of a contact that starts inside a kick, and a
+//                damping that changes the velocity within it, give a
+//                restitution that depends on where in the step the contact
+//                starts (e 0.5: -4% to +4% at 9 steps a contact, e 0.1 -38%
+//                to -1%). Two corrections of the damping make it nearly
+//                independent of that phase (e 0.5 within -0.7% and +0.7%
+//                at 7 steps a contact):
+//                - a window mean: dn^(1/4) (in Sn) is replaced by its mean
+//                  over the kick, dn(s) = dn + u s for |s| < dt/2 with
+//                  u = -vc.n the approach speed, dn clipped at 0 (pairs
+//                  whose window reaches contact are damped before they
+//                  overlap);
+//                - relaxation: over a kick of length dt with the elastic
+//                  force F and damping c held, the approach speed relaxes
+//                  as u' = -F/m* - (c/m*) u, whose exact impulse is that of
+//                  phi(X) (F + c u), phi(X) = (1 - exp(-X))/X,
+//                  X = c dt/m*. The explicit force F + c u is its X -> 0
+//                  limit; with phi the scheme is stable for any damping
+//                  (w dt < 2).
+//                The elastic force is the sampled one, so that an undamped
+//                contact keeps velocity Verlet's conservation of energy.
+//                The price of the relaxation: it assumes the contact's
+//                force is the pair's only one, so a contact that carries a
+//                steady load (a resting bed) transmits phi(X) of its Hertz
+//                force and settles at an overlap larger by phi^(-2/3); at
+//                the default step phi is 0.97 for a resting DRI heap
+//                (e 0.5) and about 0.9 for e 0.01-0.1 (TimeStep.H), and it
+//                tends to 1 as dt -> 0. Relaxing the damping term alone
+//                instead is first-order biased (+37% at e 0.1 and 7 steps
+//                a contact); relaxing the unbalanced part alone would need
+//                the pair's net force of the last step.
+//                Both reduce to the plain law for a resting contact (u = 0)
+//                and as dt -> 0.
 //   tangential   Ft = -St dt - ct vt,  St = 8 G* sqrt(R* dn),
-//                ct = -2 sqrt(5/6) beta sqrt(St m*),
+//                ct = -2 sqrt(5/6) beta sqrt(St m*), relaxed as the normal
+//                damping is (ct phi(ct dt/mt), mt = 2/7 m* the tangential
+//                mass of rolling spheres: stable for wt dt < sqrt 2 at any
+//                damping),
 //                dt the tangential overlap accumulated over the contact's
 //                life (dt += vt dt each step, turned into the current
 //                tangent plane keeping its length); if the spring force
@@ -72,6 +111,58 @@ struct ContactLoad
     double normalForce;     // |Fn| after the clamp
 };
 
+// The mean over the kick |s| < dt/2 of max(0, dn + u s)^(1/4), written so
+// that no difference of nearly equal numbers is taken: with a = hi^(1/4),
+// b = lo^(1/4) (hi, lo the clipped overlaps at the window's ends)
+// hi^(5/4) - lo^(5/4) = (hi - lo)(a^4 + a^3 b + a^2 b^2 + a b^3 + b^4)
+// /((a + b)(a^2 + b^2)), and hi - lo is the window's length in contact.
+// For u = 0 it is dn^(1/4).
+inline __attribute__((always_inline)) double meanQuarterPowerOfOverlap
+(
+    double overlap, double approachSpeed, double dt
+)
+{
+    const double reach = 0.5*dt*std::abs(approachSpeed);
+    const double hi = std::max(overlap + reach, 0.0);
+    const double lo = std::max(overlap - reach, 0.0);
+    const bool inside = overlap >= reach;
+    const bool partly = reach > 0 && overlap > -reach;
+    const double inContact = select
+    (
+        inside, 1.0,
+        select(partly, (overlap + reach)/select(partly, 2*reach, 1.0), 0.0)
+    );
+    const double a2 = std::sqrt(hi), b2 = std::sqrt(lo);
+    const double a = std::sqrt(a2), b = std::sqrt(b2);
+    const bool any = a > 0;
+    const double sumOfFourth =
+        a2*a2 + a2*a*b + a2*b2 + a*b2*b + b2*b2;
+    return select
+    (
+        any,
+        inContact*sumOfFourth/(1.25*select(any, (a + b)*(a2 + b2), 1.0)),
+        0.0
+    );
+}
+
+// phi(X) = (1 - exp(-X))/X, X >= 0: the share of its explicit impulse that
+// a damped kick keeps (see the normal force above). exp(X) is taken as
+// P4(X/8)^8 (P4 its Taylor polynomial of degree 4: relative error below
+// 1e-6 for X < 1, and exp(-X) itself below 4e-4 beyond), because the
+// contact loop runs in SIMD lanes and the C library's exp has no SIMD form
+// there; X is capped at 700 inside it (exp(-700) is 0 to double precision).
+inline __attribute__((always_inline)) double relaxation(double x)
+{
+    const double y = std::min(x, 700.0)*0.125;
+    const double p = 1 + y*(1 + y*(0.5 + y*(1.0/6 + y*(1.0/24))));
+    const double p2 = p*p, p4 = p2*p2, expX = p4*p4;
+    const bool small = x < 1e-3;
+    return select
+    (
+        small, 1 - x*(0.5 - x*(1.0/6)), (1 - 1/expX)/select(small, 1.0, x)
+    );
+}
+
 // Inlined into the contact loops: a call per contact costs more than the
 // force itself. Free of branches, so that a loop over many contacts
 // (PairContactBlock.C) runs several of them at once in SIMD lanes: both
@@ -89,18 +180,21 @@ inline __attribute__((always_inline)) void hertzMindlin
 )
 {
     const Plain3& n = k.normal;
-    const double rootRd = std::sqrt(k.effectiveRadius*k.overlap);
+    const double overlap = std::max(k.overlap, 0.0);
+    const double rootR = std::sqrt(k.effectiveRadius);
+    const double rootRd = rootR*std::sqrt(overlap);
 
-    // Normal
-    const double sn = 2*c.effectiveYoungs*rootRd;
+    // Normal: the damping with the window mean of dn^(1/4) over the kick.
     const double normalSpeed = dot(k.contactVelocity, n);
+    const double sn = 2*c.effectiveYoungs*rootRd;
+    const double elastic = 2.0/3.0*sn*overlap;    // 4/3 E* sqrt(R*) dn^1.5
     const double dampingFactor = -2*std::sqrt(5.0/6.0)*c.dampingBeta;
-    const double cn = dampingFactor*std::sqrt(sn*k.effectiveMass);
-    const double fnMag = std::max
+    const double cn = dampingFactor*std::sqrt
     (
-        2.0/3.0*sn*k.overlap - cn*normalSpeed,   // 4/3 E* sqrt(R*) dn^1.5
-        0.0
-    );
+        2*c.effectiveYoungs*rootR*k.effectiveMass
+    )*meanQuarterPowerOfOverlap(k.overlap, -normalSpeed, dt);
+    const double fnMag = relaxation(cn*dt/k.effectiveMass)
+       *std::max(elastic - cn*normalSpeed, 0.0);
 
     // Tangential: turn the spring into the current tangent plane, keeping
     // its length, then add this step's tangential displacement.
@@ -114,10 +208,18 @@ inline __attribute__((always_inline)) void hertzMindlin
     (
         keepLength, std::sqrt(oldLength2/select(keepLength, newLength2, 1)), 1
     );
-    const Plain3 spring = turned*lengthScale + vt*dt;
+    // (a pair loaded before it overlaps, see above, has no spring yet)
+    const Plain3 spring = select
+    (
+        k.overlap > 0, turned*lengthScale + vt*dt, Plain3::zero()
+    );
 
     const double st = 8*c.effectiveShear*rootRd;
-    const double ct = cn*c.tangentialDampingRatio;  // sqrt(St/Sn) cn
+    // sqrt(St/Sn) of the damping at this overlap, relaxed over the kick
+    const double ctSample = dampingFactor*c.tangentialDampingRatio
+       *std::sqrt(sn*k.effectiveMass);
+    const double ct = ctSample
+       *relaxation(ctSample*dt/(2.0/7.0*k.effectiveMass));
     const double ftLimit = c.slidingFriction*fnMag;
     const double ftLimit2 = ftLimit*ftLimit;
     const Plain3 springForce = -st*spring;
@@ -140,7 +242,8 @@ inline __attribute__((always_inline)) void hertzMindlin
     );
 
     const Plain3 ft = select(sliding, slidingForce, stickingForce*capScale);
-    tangentialOverlap = select(sliding, -slidingForce/st, spring);
+    tangentialOverlap =
+        select(sliding, -slidingForce/select(sliding, st, 1), spring);
 
     load.forceOnI = fnMag*n + ft;
     const Plain3 nCrossFt = cross(n, ft);

@@ -344,10 +344,17 @@ void System::pairForces()
             {
                 continue;
             }
+            // Loaded once the kick's window reaches contact (HertzMindlin.H):
+            // |d| < Ri + Rj + s, s = dt/2 |vi - vj|, tested without a root
+            // as |d|^2 - (Ri + Rj)^2 - s^2 < 2 (Ri + Rj) s.
             const double radiusSum = p.radius[i] + p.radius[j];
-            const bool touching =
+            const double reach2 = 0.25*timeStep_*timeStep_
+               *(p.velocity[i] - p.velocity[j]).squaredNorm();
+            const double excess =
                 (p.position[i] - p.position[j]).squaredNorm()
-              < radiusSum*radiusSum;
+              - radiusSum*radiusSum - reach2;
+            const bool touching = excess < 0
+             || excess*excess < 4*radiusSum*radiusSum*reach2;
             block.pair[nTouching] = int(q);
             nTouching += touching;
             apart_[nApart] = int(q);
@@ -392,7 +399,10 @@ void System::pairForces()
             const int i = pairs.i[pq];
             const int j = pairs.j[pq];
             pairs.spring[pq] = block.spring[c].vec();
-            if (sleeping)
+            // (a pair damped before it overlaps is not yet a contact for
+            // the sleeping rules)
+            const double radiusSum = block.radiusI[c] + block.radiusJ[c];
+            if (sleeping && block.distance2[c] < radiusSum*radiusSum)
             {
                 sleeping_.noteContact(p, i, j, block.contactSpeed2[c]);
             }
@@ -480,7 +490,10 @@ std::vector<Vec3> System::wallLoads() const
         {
             resting[i] = 0;
         }
-        wallContacts_.addRestingLoads(p, walls_, materials_, resting, load);
+        wallContacts_.addRestingLoads
+        (
+            p, walls_, materials_, resting, timeStep_, load
+        );
     }
     return load;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace dem
@@ -29,20 +30,23 @@ double hertzContactTime
     );
 }
 
-namespace
+int stepsForRestitution(double e)
 {
-
-// The largest w dt of a damped oscillator (see TimeStep.H) over w.
-double dampedOscillatorLimit(double frequency, double dampingRatio)
-{
-    const double z = dampingRatio;
-    const double stable = 2*(std::sqrt(1 + z*z) - z);
-    // (below z = 1 the contact itself oscillates: no reversal to avoid)
-    const double noReversal = z > 1 ? 0.5/z : stable;
-    return std::min(stable, noReversal)/frequency;
+    // (e, steps): the rebound within 1% of e at every measured step count
+    // from `steps` up, for every e in [e, the row above)
+    static const struct { double restitution; int steps; } table[] =
+    {
+        {0.3, 8}, {0.2, 10}, {0.1, 14}, {0.05, 20}, {0.02, 32}, {0, 48}
+    };
+    for (const auto& row : table)
+    {
+        if (e >= row.restitution)
+        {
+            return row.steps;
+        }
+    }
+    return table[std::size(table) - 1].steps;
 }
-
-} // namespace
 
 ContactStepLimit contactStepLimit
 (
@@ -61,17 +65,13 @@ ContactStepLimit contactStepLimit
     const double rootRd = std::sqrt(R*maxOverlap);
     const double normalStiffness = 2*E*rootRd;
     const double tangentialStiffness = 8*pair.effectiveShear*rootRd;
-    const double z = std::sqrt(5.0/6.0)*std::abs(pair.dampingBeta);
     ContactStepLimit limit;
     limit.contactTime = hertzContactTime(m, R, E, impactSpeed);
-    limit.normalLimit = dampedOscillatorLimit
-    (
-        std::sqrt(normalStiffness/m), z
-    );
-    limit.tangentialLimit = dampedOscillatorLimit
-    (
-        std::sqrt(tangentialStiffness/(2.0/7.0*m)), std::sqrt(3.5)*z
-    );
+    limit.normalLimit = 2/std::sqrt(normalStiffness/m);
+    limit.tangentialLimit =
+        std::sqrt(2.0)/std::sqrt(tangentialStiffness/(2.0/7.0*m));
+    limit.restitutionLimit =
+        limit.contactTime/stepsForRestitution(pair.restitution);
     return limit;
 }
 
@@ -94,7 +94,8 @@ StepRule stepRule
     rule.rayleighTime =
         rayleighTime(table.material(smallest->material), 0.5*smallest->diameter);
     rule.contactTime = none;
-    rule.dampedLimit = none;
+    rule.springLimit = none;
+    rule.restitutionLimit = none;
     for (int a = 0; a < table.size(); ++a)
     {
         for (int b = 0; b < table.size() && smallestOf[a] < none; ++b)
@@ -122,11 +123,17 @@ StepRule stepRule
                 maxImpactSpeed
             );
             rule.contactTime = std::min(rule.contactTime, limit.contactTime);
-            if (limit.dampedLimit() < rule.dampedLimit)
+            const std::string pairName =
+                table.material(a).name + "-" + table.material(b).name;
+            if (limit.springLimit() < rule.springLimit)
             {
-                rule.dampedLimit = limit.dampedLimit();
-                rule.dampedPair =
-                    table.material(a).name + "-" + table.material(b).name;
+                rule.springLimit = limit.springLimit();
+                rule.springPair = pairName;
+            }
+            if (limit.restitutionLimit < rule.restitutionLimit)
+            {
+                rule.restitutionLimit = limit.restitutionLimit;
+                rule.restitutionPair = pairName;
             }
         }
     }
@@ -134,13 +141,13 @@ StepRule stepRule
     ({
         maxRayleighFraction*rule.rayleighTime,
         rule.contactTime/minStepsPerContact,
-        rule.dampedLimit
+        rule.springLimit
     });
     rule.defaultStep = std::min
     ({
         defaultRayleighFraction*rule.rayleighTime,
-        rule.contactTime/minStepsPerContact,
-        dampedStepFraction*rule.dampedLimit
+        rule.restitutionLimit,
+        springStepFraction*rule.springLimit
     });
     return rule;
 }

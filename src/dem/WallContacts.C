@@ -1,6 +1,8 @@
 #include "WallContacts.H"
 #include "HertzMindlin.H"
 
+#include <algorithm>
+
 namespace dem
 {
 
@@ -154,14 +156,24 @@ void WallContacts::addForces
         {
             continue;
         }
+        // Loaded once the kick's window reaches the wall (HertzMindlin.H):
+        // the touches of a sphere larger by dt/2 |v|, their overlaps less it
+        // (for a mesh at most up to the radius its bins were made for).
         touches_.clear();
+        const double windowReach = 0.5*dt*p.velocity[i].norm();
         for (int q = begin_[i]; q < end_[i]; ++q)
         {
+            const int w = nearWall_[q];
+            const double reach = std::min
+            (
+                windowReach, walls.largestTouchRadius(w) - p.radius[i]
+            );
             found_.clear();
-            walls.findTouches(nearWall_[q], p.position[i], p.radius[i], found_);
-            for (const WallTouch& t : found_)
+            walls.findTouches(w, p.position[i], p.radius[i] + reach, found_);
+            for (WallTouch& t : found_)
             {
-                touches_.push_back({nearWall_[q], t, -1});
+                t.overlap -= reach;
+                touches_.push_back({w, t, -1});
             }
         }
         WallContactHistory& h = p.wallHistory[i];
@@ -182,7 +194,9 @@ void WallContacts::addForces
             {
                 h.tangentialOverlap[t.slot] = spring.vec();
             }
-            if (sleeping.enabled())
+            // (a wall damped before it is touched is not yet a contact for
+            // the sleeping rules)
+            if (sleeping.enabled() && t.touch.overlap > 0)
             {
                 sleeping.noteWallContact(i);
             }
@@ -202,6 +216,7 @@ void WallContacts::addRestingLoads
     const WallSet& walls,
     const MaterialTable& materials,
     const std::vector<char>& resting,
+    double dt,
     std::vector<Vec3>& load
 ) const
 {
@@ -226,14 +241,14 @@ void WallContacts::addRestingLoads
                     used[slot] = true;
                 }
                 // (a sleeping particle is at rest: no damping, no spring
-                // increment, as a step of length 0)
+                // increment)
                 Plain3 spring = slot >= 0
                   ? Plain3(h.tangentialOverlap[slot]) : Plain3::zero();
                 ContactLoad contact;
                 hertzMindlin
                 (
                     wallPair(materials, walls, w, p.material[i]),
-                    wallKinematics(p, int(i), t), 0, spring, contact
+                    wallKinematics(p, int(i), t), dt, spring, contact
                 );
                 load[w] -= contact.forceOnI.vec();
             }

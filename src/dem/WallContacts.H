@@ -57,13 +57,16 @@ public:
     // on the walls as it rests: the elastic normal force of its overlap
     // and its stored tangential spring, capped by friction; no damping, as
     // it does not move. For the sleeping particles, whose contacts are not
-    // evaluated.
+    // evaluated. Taken over a step dt as a moving particle's are (the
+    // relaxed damping of HertzMindlin.H softens a resting contact's force
+    // by phi(X): a sleeper carries what it carried when it fell asleep).
     void addRestingLoads
     (
         const ParticleStore& p,
         const WallSet& walls,
         const MaterialTable& materials,
         const std::vector<char>& resting,
+        double dt,
         std::vector<Vec3>& load
     ) const;
 

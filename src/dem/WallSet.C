@@ -1,5 +1,7 @@
 #include "WallSet.H"
 
+#include <limits>
+
 namespace dem
 {
 
@@ -44,10 +46,18 @@ int WallSet::addMesh
     const std::string& name
 )
 {
-    mesh.prepare(maxParticleRadius);
+    mesh.prepare(meshRadiusAllowance*maxParticleRadius);
     meshes_.push_back(std::move(mesh));
     entries_.push_back({Kind::mesh, int(meshes_.size()) - 1, material, name});
     return size() - 1;
+}
+
+double WallSet::largestTouchRadius(int wall) const
+{
+    const Entry& e = entries_[wall];
+    return e.kind == Kind::mesh
+      ? meshes_[e.index].preparedRadius()
+      : std::numeric_limits<double>::infinity();
 }
 
 void WallSet::setCylinderRadius(int wall, double radius)

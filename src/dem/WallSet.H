@@ -23,7 +23,10 @@ public:
     );
     int addCone(const ConeWall& w, int material, const std::string& name);
     // A triangle-mesh wall (e.g. from STL) for particles of radius up to
-    // maxParticleRadius.
+    // maxParticleRadius (its bins take touch queries up to
+    // meshRadiusAllowance times it: the contacts' kick window,
+    // HertzMindlin.H, searches a sphere larger by dt/2 |v|).
+    static constexpr double meshRadiusAllowance = 1.25;
     int addMesh
     (
         TriangleMeshWall mesh,
@@ -36,6 +39,9 @@ public:
         return meshes_[entries_[wall].index];
     }
     Kind kind(int wall) const { return entries_[wall].kind; }
+    // The largest sphere findTouches takes for the wall (infinite but for
+    // a mesh).
+    double largestTouchRadius(int wall) const;
     const PlaneWall& plane(int wall) const
     {
         return planes_[entries_[wall].index];

@@ -307,7 +307,8 @@ demCase::demCase(const Time& runTime, const polyMesh* mesh, bool coupled)
     writeVtk_(true),
     rayleighTime_(0),
     contactTime_(0),
-    dampedLimit_(0),
+    springLimit_(0),
+    restitutionLimit_(0),
     impactSpeed_(0),
     wallClockStart_(std::chrono::steady_clock::now()),
     lastReport_{0, runTime.value(), 0, 0, 0}
@@ -703,8 +704,10 @@ void demCase::read()
     const dem::StepRule rule = dem::stepRule(table, sizeClasses_, impactSpeed_);
     rayleighTime_ = rule.rayleighTime;
     contactTime_ = rule.contactTime;
-    dampedLimit_ = rule.dampedLimit;
-    dampedPair_ = rule.dampedPair;
+    springLimit_ = rule.springLimit;
+    springPair_ = rule.springPair;
+    restitutionLimit_ = rule.restitutionLimit;
+    restitutionPair_ = rule.restitutionPair;
     const double dtLimit = rule.stableLimit;
     double dt = rule.defaultStep;
     if (dict.found("timeStep"))
@@ -734,9 +737,17 @@ void demCase::read()
             << "% of the Rayleigh time " << rayleighTime_ << " s of the "
             << smallest << " m particles, a fifth of the Hertz contact "
             << "time " << contactTime_ << " s at maxImpactSpeed "
-            << impactSpeed_ << " m/s, and the damped contact limit "
-            << dampedLimit_ << " s of " << dampedPair_.c_str() << ")"
+            << impactSpeed_ << " m/s, and the spring stability limit "
+            << springLimit_ << " s of " << springPair_.c_str() << ")"
             << exit(FatalIOError);
+    }
+    if (dt > restitutionLimit_)
+    {
+        WarningInFunction
+            << "timeStep " << dt << " s is above the restitution limit "
+            << restitutionLimit_ << " s of " << restitutionPair_.c_str()
+            << " at maxImpactSpeed " << impactSpeed_ << " m/s: its rebounds"
+            << " may miss the set restitution by more than 1%" << endl;
     }
     // A whole number of DEM steps per caller step.
     const double outer = runTime_.deltaTValue();
@@ -1271,8 +1282,12 @@ void demCase::runAlone(Time& runTime)
     Info<< "DEM: time step " << timeStep() << " s = "
         << 100*timeStep()/rayleighTime_ << "% of the Rayleigh time, "
         << 100*timeStep()/contactTime_ << "% of the shortest Hertz contact, "
-        << 100*timeStep()/dampedLimit_ << "% of the damped contact limit ("
-        << dampedPair_.c_str() << " at " << impactSpeed_ << " m/s), "
+        << 100*timeStep()/springLimit_ << "% of the spring stability limit ("
+        << springPair_.c_str() << " at " << impactSpeed_ << " m/s), "
+        << 100*timeStep()/restitutionLimit_ << "% of the restitution limit ("
+        << restitutionPair_.c_str() << ", "
+        << std::round(100*contactTime_/timeStep())/100
+        << " steps per shortest contact), "
         << label(std::round(runTime.deltaTValue()/timeStep()))
         << " steps per time step " << runTime.deltaTValue() << " s"
         << nl << endl;

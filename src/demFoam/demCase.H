@@ -80,8 +80,10 @@ class demCase
     // Log and progress
     double rayleighTime_;
     double contactTime_;
-    double dampedLimit_;            // TimeStep.H, of the pair dampedPair_
-    std::string dampedPair_;
+    double springLimit_;            // TimeStep.H, of the pair springPair_
+    std::string springPair_;
+    double restitutionLimit_;       // TimeStep.H, of restitutionPair_
+    std::string restitutionPair_;
     double impactSpeed_;
     std::chrono::steady_clock::time_point wallClockStart_;
     struct ReportPoint

@@ -1,20 +1,20 @@
-// The library's step rule (TimeStep.H) on strongly damped contacts, which
-// the Rayleigh-only default integrated unstably: a 5 mm sphere of a stiff
-// metal (E 100 GPa, rho 7000, nu 0.3) against a steel plane at 3.9 m/s,
-// e 0.01, 0.05 and 0.1. At 20% of the Rayleigh time (20 steps per Hertz
-// contact) e 0.01 left at 0.0041-0.051 over start phases (-59% to +410%:
-// the damping force reversed the velocity within a step). At the rule's
-// default step (75% of the damped contact limit: 150, 61 and 39 steps per
-// contact) every start phase must leave within -10% and +0.5% of the set
-// value (measured 2026-12-21: -7.1 to -3.1%, -7.6 to -2.5%, -7.5 to
-// -1.7%; at a thousandth of the contact time -1.0 to -0.1%): damped, never
-// gaining energy, though not yet within 1%.
+// The library's step rule (TimeStep.H) and the contact over a step
+// (HertzMindlin.H) at the default step, over start phases of the contact
+// within a step: the rebound within 1% of the set restitution for e from
+// 0.01 to 1 (the range is 0.05 to 1), for a soft material (the DRI
+// of doc/theory.md §2, G 10 MPa) and a stiff metal (E 100 GPa, rho 7000),
+// on a steel wall and on a like sphere, each impact at the case's
+// maxImpactSpeed (the shortest contact, so the fewest steps per contact).
+// Before the window-mean and
+// relaxed damping of 2026-12-24 the same impacts at the then default step
+// left e 0.5 at -4.3% to +3.7% and e 0.1 at -38% to -1% over the phases.
 #include "TestScenes.H"
 #include "TimeStep.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 using namespace dem;
 
@@ -34,87 +34,166 @@ Material stiffMetal(double restitution)
     return m;
 }
 
-struct Rebound
-{
-    double restitution;
-    double contactTime;
-};
+constexpr double radius = 0.0025;
 
-// The sphere starts `phase` of a step above the plane's touching height.
-Rebound impact(const MaterialTable& table, double dt, double phase)
+// A sphere at v0 onto the floor; it starts `phase` of a step beyond the
+// step at which its kick window first reaches the floor. Returns the
+// rebound speed over v0.
+double onWall(const MaterialTable& table, double dt, double v0, double phase)
 {
-    const double r = 0.0025, v0 = 3.9;
+    const double r = radius;
     System system
     (
         table, test::floorOnly(1), PeriodicBoundary(), Vec3::Zero(), dt, 0.1*r
     );
     system.addParticle
     (
-        0, Vec3(0, 0, r + (2 + phase)*v0*dt), Vec3(0, 0, -v0), Vec3::Zero(), r,
-        0, 0
+        0, Vec3(0, 0, r + (2 + phase)*v0*dt), Vec3(0, 0, -v0), Vec3::Zero(),
+        r, 0, 0
     );
-    Rebound result{0, 0};
     const ParticleStore& p = system.particles();
+    bool touched = false;
     for (int n = 0; n < 200000; ++n)
     {
         system.step();
-        if (r - p.position[0].z() > 0)
-        {
-            result.contactTime += dt;
-        }
-        else if (result.contactTime > 0)
+        const double overlap = r - p.position[0].z();
+        touched = touched || overlap > 0;
+        if (touched && overlap < -v0*dt)
         {
             break;
         }
     }
-    result.restitution = p.velocity[0].z()/v0;
-    return result;
+    return p.velocity[0].z()/v0;
 }
+
+// Two like spheres head on at +-v0/2.
+double onSphere(const MaterialTable& table, double dt, double v0, double phase)
+{
+    const double r = radius, gap = 0.5*(2 + phase)*v0*dt;
+    System system
+    (
+        table, WallSet(), PeriodicBoundary(), Vec3::Zero(), dt, 0.1*r
+    );
+    system.addParticle
+    (
+        0, Vec3(-r - gap, 0, 0), Vec3(0.5*v0, 0, 0), Vec3::Zero(), r, 0, 0
+    );
+    system.addParticle
+    (
+        1, Vec3(r + gap, 0, 0), Vec3(-0.5*v0, 0, 0), Vec3::Zero(), r, 0, 0
+    );
+    const ParticleStore& p = system.particles();
+    bool touched = false;
+    for (int n = 0; n < 200000; ++n)
+    {
+        system.step();
+        const double overlap =
+            2*r - (p.position[1] - p.position[0]).norm();
+        touched = touched || overlap > 0;
+        if (touched && overlap < -v0*dt)
+        {
+            break;
+        }
+    }
+    return (p.velocity[1].x() - p.velocity[0].x())/v0;
+}
+
+struct Spread
+{
+    double low = 1e30, high = -1e30;
+    void add(double x) { low = std::min(low, x); high = std::max(high, x); }
+};
 
 } // namespace
 
-TEST(StepRule, stronglyDampedMetalContactsStayDampedAtTheDefaultStep)
+TEST(StepRule, reboundsWithinOnePercentAtTheDefaultStepFromAnyPhase)
 {
-    for (const double e : {0.01, 0.05, 0.1})
+    struct Case { const char* name; Material (*make)(double); double v0; };
+    const Case cases[] =
     {
-        const MaterialTable table({stiffMetal(e), test::steel(e)}, {}, "test");
-        const StepRule rule = stepRule(table, {{"d5", 0.005, 1.0, 0}}, 3.9);
-        // The damped limit binds here, not the Rayleigh rule.
-        EXPECT_LT(rule.defaultStep, 0.2*rule.rayleighTime) << "e " << e;
-        EXPECT_DOUBLE_EQ(rule.defaultStep, dampedStepFraction*rule.dampedLimit);
-        for (int k = 0; k < 10; ++k)
+        {"DRI", test::dri, 7.0},
+        {"metal", stiffMetal, 3.9},
+    };
+    for (const Case& c : cases)
+    {
+        for (const double e : {0.01, 0.05, 0.1, 0.3, 0.5, 0.9, 1.0})
         {
-            const Rebound at = impact(table, rule.defaultStep, 0.1*k);
-            EXPECT_LE(at.restitution, 1.005*e) << "e " << e << ", phase " << 0.1*k;
-            EXPECT_GE(at.restitution, 0.9*e) << "e " << e << ", phase " << 0.1*k;
+            const MaterialTable wall({c.make(e), test::steel(e)}, {}, "test");
+            const MaterialTable alone({c.make(e)}, {}, "test");
+            const SizeClass d5{"d5", 2*radius, 1.0, 0};
+            const double dtWall = stepRule(wall, {d5}, c.v0).defaultStep;
+            const double dtPair = stepRule(alone, {d5}, c.v0).defaultStep;
+            Spread onW, onS;
+            for (int k = 0; k < 20; ++k)
+            {
+                const double phase = (k + 0.5)/20;
+                onW.add(onWall(wall, dtWall, c.v0, phase)/e - 1);
+                onS.add(onSphere(alone, dtPair, c.v0, phase)/e - 1);
+            }
+            std::printf
+            (
+                "    %s e %.2f: on the wall %+.2f%% to %+.2f%%, on a sphere"
+                " %+.2f%% to %+.2f%%\n", c.name, e, 100*onW.low,
+                100*onW.high, 100*onS.low, 100*onS.high
+            );
+            for (const Spread& s : {onW, onS})
+            {
+                EXPECT_GE(s.low, -0.01) << c.name << " e " << e;
+                EXPECT_LE(s.high, 0.01) << c.name << " e " << e;
+            }
         }
     }
-    // At the Rayleigh-only step of before, e 0.01 rebounds at several times
-    // its set value from some start phases.
-    const double e = 0.01;
-    const MaterialTable table({stiffMetal(e), test::steel(e)}, {}, "test");
-    const StepRule rule = stepRule(table, {{"d5", 0.005, 1.0, 0}}, 3.9);
-    double highest = 0;
-    for (int k = 0; k < 10; ++k)
-    {
-        highest = std::max
-        (
-            highest, impact(table, 0.2*rule.rayleighTime, 0.1*k).restitution
-        );
-    }
-    EXPECT_GT(highest, 3*e);
 }
 
-TEST(StepRule, defaultsOfTheDriScenesKeepTheirRayleighStep)
+TEST(StepRule, stronglyDampedContactsNeverGainEnergyAtTheStableLimit)
 {
-    // DRI and steel walls at the charge's 7 m/s: the damped limit is not
-    // the tighter, so the charge's step stays 20% of the Rayleigh time.
+    // The explicit damping of before reversed an over-damped contact's
+    // velocity within a step (a stiff metal at e 0.01 left at up to 4x its
+    // set e at 20% of the Rayleigh time); relaxed, any damping is stable:
+    // at the stable limit (5 steps a contact, a step a user may give) the
+    // rebound stays within 20% of the set e (measured 0.0117 at e 0.01).
+    for (const double e : {0.01, 0.05, 0.1})
+    {
+        const MaterialTable wall({stiffMetal(e), test::steel(e)}, {}, "test");
+        const StepRule rule = stepRule(wall, {{"d5", 2*radius, 1.0, 0}}, 3.9);
+        for (int k = 0; k < 10; ++k)
+        {
+            const double out = onWall(wall, rule.stableLimit, 3.9, 0.1*k);
+            EXPECT_GE(out, 0) << "e " << e;
+            EXPECT_LE(out, 1.2*e) << "e " << e;
+        }
+    }
+}
+
+TEST(StepRule, stepsForRestitutionGrowAsDampingGrows)
+{
+    EXPECT_EQ(stepsForRestitution(1), 8);
+    EXPECT_EQ(stepsForRestitution(0.5), 8);
+    EXPECT_EQ(stepsForRestitution(0.1), 14);
+    EXPECT_EQ(stepsForRestitution(0.05), 20);
+    EXPECT_EQ(stepsForRestitution(0.001), 48);
+    double e = 1;
+    int previous = stepsForRestitution(e);
+    for (; e > 1e-3; e *= 0.9)
+    {
+        EXPECT_GE(stepsForRestitution(e), previous);
+        previous = stepsForRestitution(e);
+    }
+}
+
+TEST(StepRule, driScenesStepIsTheirRestitutionLimit)
+{
+    // DRI (e 0.5) and steel walls at the charge's 7 m/s: 20% of the Rayleigh
+    // time would give 7.6 steps per shortest contact, the restitution
+    // needs 8, so the step is 5.6% shorter than 20% T_R.
     const MaterialTable table({test::dri(0.5), test::steel(0.5)}, {}, "test");
     const StepRule rule = stepRule
     (
         table, {{"d5", 0.005, 1.0/3, 0}, {"d8", 0.008, 1.0/3, 0}}, 7
     );
-    EXPECT_DOUBLE_EQ(rule.defaultStep, 0.2*rule.rayleighTime);
-    EXPECT_LT(rule.defaultStep, dampedStepFraction*rule.dampedLimit);
+    EXPECT_DOUBLE_EQ(rule.defaultStep, rule.restitutionLimit);
+    EXPECT_NEAR(rule.defaultStep/(0.2*rule.rayleighTime), 0.944, 0.01);
+    EXPECT_NEAR(rule.contactTime/rule.defaultStep, 8, 1e-9);
+    EXPECT_LT(rule.defaultStep, springStepFraction*rule.springLimit);
     EXPECT_GT(rule.stableLimit, rule.defaultStep);
 }
