@@ -34,6 +34,11 @@
 //                  X = c dt/m*. The explicit force F + c u is its X -> 0
 //                  limit; with phi the scheme is stable for any damping
 //                  (w dt < 2).
+//                A perfectly plastic contact (e = 0, infinite damping) takes
+//                F + m* u/dt instead: the relaxed damping's limit, which
+//                stops the approach within the kick, with the elastic
+//                force left whole so that it carries a steady load (the
+//                relaxed F would vanish with X -> infinity).
 //                The elastic force is the sampled one, so that an undamped
 //                contact keeps velocity Verlet's conservation of energy.
 //                The price of the relaxation: it assumes the contact's
@@ -193,8 +198,22 @@ inline __attribute__((always_inline)) void hertzMindlin
     (
         2*c.effectiveYoungs*rootR*k.effectiveMass
     )*meanQuarterPowerOfOverlap(k.overlap, -normalSpeed, dt);
-    const double fnMag = relaxation(cn*dt/k.effectiveMass)
-       *std::max(elastic - cn*normalSpeed, 0.0);
+    // A plastic contact (e = 0): the damping's relaxed limit, the force
+    // that stops the approach within the kick, while the elastic force,
+    // unrelaxed, carries a steady load.
+    const bool window = cn > 0;
+    const double stopping = select
+    (
+        window && dt > 0,
+        -k.effectiveMass*normalSpeed/select(dt > 0, dt, 1.0), 0.0
+    );
+    const double fnMag = select
+    (
+        c.plastic,
+        std::max(elastic + stopping, 0.0),
+        relaxation(cn*dt/k.effectiveMass)
+       *std::max(elastic - cn*normalSpeed, 0.0)
+    );
 
     // Tangential: turn the spring into the current tangent plane, keeping
     // its length, then add this step's tangential displacement.

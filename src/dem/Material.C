@@ -140,8 +140,8 @@ void Material::validate(const std::string& file) const
     require(rollingFriction, "rollingFriction");
     requireRange
     (
-        restitution > 0 && restitution <= 1, file, prefix + "restitution",
-        restitution, "(0, 1]"
+        restitution >= 0 && restitution <= 1, file, prefix + "restitution",
+        restitution, "[0, 1]"
     );
     requireRange
     (
@@ -192,8 +192,8 @@ MaterialTable::MaterialTable
         {
             requireRange
             (
-                o.restitution > 0 && o.restitution <= 1, file,
-                entry + ".restitution", o.restitution, "(0, 1]"
+                o.restitution >= 0 && o.restitution <= 1, file,
+                entry + ".restitution", o.restitution, "[0, 1]"
             );
         }
         pairOverride[a*n + b] = o;
@@ -232,7 +232,9 @@ MaterialTable::MaterialTable
                 o.rollingFriction, ma, ma.rollingFriction,
                 mb, mb.rollingFriction
             );
-            p.dampingBeta = cachedDampingBeta(p.restitution);
+            p.plastic = p.restitution == 0;
+            p.dampingBeta = p.plastic
+              ? plasticDampingBeta : cachedDampingBeta(p.restitution);
             p.tangentialDampingRatio =
                 std::sqrt(4*p.effectiveShear/p.effectiveYoungs);
         }

@@ -23,7 +23,7 @@ struct Material
     double density = unset;         // kg/m3, [1, 1e5]
     double shearModulus = unset;    // G, Pa
     double poissonRatio = unset;    // nu, [0, 0.5)
-    double restitution = unset;     // e with a like material, (0, 1]
+    double restitution = unset;     // e with a like material, [0, 1] (0: plastic)
     double slidingFriction = unset; // mu_s with a like material, >= 0
     double rollingFriction = unset; // mu_r with a like material, >= 0
     // A wall material's e, mu_s and mu_r are its values against particles
@@ -61,6 +61,7 @@ struct PairCoefficients
     double effectiveShear;          // G*, 1/G* = 2(2-nu_i)(1+nu_i)/E_i + ...
     double restitution;             // e set for this pair
     double dampingBeta;             // beta used in 2 sqrt(5/6) beta sqrt(S m*)
+    bool plastic;                   // e = 0 (HertzMindlin.H)
     double tangentialDampingRatio;  // ct/cn = sqrt(St/Sn) = sqrt(4 G*/E*)
     double slidingFriction;
     double rollingFriction;

@@ -52,6 +52,7 @@ struct PairContactBlock
     Lanes3 spring;
     double effectiveYoungs[capacity], effectiveShear[capacity];
     double dampingBeta[capacity];
+    bool plastic[capacity];
     double tangentialDampingRatio[capacity];
     double slidingFriction[capacity], rollingFriction[capacity];
 
@@ -66,6 +67,7 @@ struct PairContactBlock
         effectiveYoungs[c] = pc.effectiveYoungs;
         effectiveShear[c] = pc.effectiveShear;
         dampingBeta[c] = pc.dampingBeta;
+        plastic[c] = pc.plastic;
         tangentialDampingRatio[c] = pc.tangentialDampingRatio;
         slidingFriction[c] = pc.slidingFriction;
         rollingFriction[c] = pc.rollingFriction;
@@ -77,6 +79,7 @@ struct PairContactBlock
         pc.effectiveYoungs = effectiveYoungs[c];
         pc.effectiveShear = effectiveShear[c];
         pc.dampingBeta = dampingBeta[c];
+        pc.plastic = plastic[c];
         pc.tangentialDampingRatio = tangentialDampingRatio[c];
         pc.slidingFriction = slidingFriction[c];
         pc.rollingFriction = rollingFriction[c];

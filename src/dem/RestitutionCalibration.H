@@ -28,4 +28,9 @@ double hertzRestitution(double beta, bool clampAttraction);
 // (to the integrator's accuracy, about 1e-6).
 double clampedDampingBeta(double restitution);
 
+// The damping of a perfectly plastic contact (e = 0): so large that its
+// relaxation over a kick (HertzMindlin.H) is in the limit exp(-X) = 0 for
+// any stiffness, mass and step a case can have (X above 1e80).
+constexpr double plasticDampingBeta = -1e100;
+
 } // namespace dem

@@ -67,8 +67,9 @@ ContactStepLimit contactStepLimit
 );
 
 // Steps per Hertz contact time the integrator needs to rebound within 1%
-// of e from any start phase. Measured 2026-12-24 at 6-64 steps per
-// contact; the value for a range of e is the worst of its measured points.
+// of e from any start phase (a plastic contact, e = 0: with no rebound at
+// all, from 24 steps). Measured 2026-12-24 at 6-64 steps per contact; the
+// value for a range of e is the worst of its measured points.
 int stepsForRestitution(double restitution);
 
 // The step rule of a case: the limits over every pair of materials that

@@ -5,7 +5,8 @@
 // of doc/theory.md §2, G 10 MPa) and a stiff metal (E 100 GPa, rho 7000),
 // on a steel wall and on a like sphere, each impact at the case's
 // maxImpactSpeed (the shortest contact, so the fewest steps per contact).
-// Before the window-mean and
+// A plastic contact (e = 0) leaves with below 0.1% of its impact speed
+// and carries its load. Before the window-mean and
 // relaxed damping of 2026-12-24 the same impacts at the then default step
 // left e 0.5 at -4.3% to +3.7% and e 0.1 at -38% to -1% over the phases.
 #include "TestScenes.H"
@@ -145,6 +146,52 @@ TEST(StepRule, reboundsWithinOnePercentAtTheDefaultStepFromAnyPhase)
     }
 }
 
+TEST(StepRule, plasticContactHardlyReboundsAndCarriesItsLoad)
+{
+    for (Material (*make)(double) : {test::dri, stiffMetal})
+    {
+        const MaterialTable wall({make(0), test::steel(0)}, {}, "test");
+        const MaterialTable alone({make(0)}, {}, "test");
+        const SizeClass d5{"d5", 2*radius, 1.0, 0};
+        const double dtWall = stepRule(wall, {d5}, 5).defaultStep;
+        const double dtPair = stepRule(alone, {d5}, 5).defaultStep;
+        // (what is left: the elastic force of the overlap reached pushes
+        // the pair apart quasi-statically, at about F dt/m*; measured below
+        // 4e-4 of the impact speed)
+        for (int k = 0; k < 20; ++k)
+        {
+            const double phase = (k + 0.5)/20;
+            EXPECT_LE(std::abs(onWall(wall, dtWall, 5, phase)), 1e-3);
+            EXPECT_LE(std::abs(onSphere(alone, dtPair, 5, phase)), 1e-3);
+        }
+
+        // Dropped onto the floor under gravity, it comes to rest on it at
+        // Hertz's static overlap for its weight, (3 m g/(4 E* sqrt(R)))^(2/3)
+        // (a relaxed elastic force would let it sink).
+        const Material m = make(0);
+        const double mass = m.density*4.0/3.0*M_PI*std::pow(radius, 3);
+        System system
+        (
+            wall, test::floorOnly(1), PeriodicBoundary(),
+            Vec3(0, 0, -9.81), dtWall, 0.1*radius
+        );
+        system.addParticle
+        (
+            0, Vec3(0, 0, 1.01*radius), Vec3(0, 0, -1), Vec3::Zero(), radius,
+            0, 0
+        );
+        system.advance(int(0.2/dtWall));
+        const ParticleStore& p = system.particles();
+        const double eStar = test::effectiveYoungs(m, test::steel(0));
+        const double hertz = std::pow
+        (
+            3*mass*9.81/(4*eStar*std::sqrt(radius)), 2.0/3.0
+        );
+        EXPECT_NEAR(radius - p.position[0].z(), hertz, 0.01*hertz);
+        EXPECT_LT(std::abs(p.velocity[0].z()), 1e-6);
+    }
+}
+
 TEST(StepRule, stronglyDampedContactsNeverGainEnergyAtTheStableLimit)
 {
     // The explicit damping of before reversed an over-damped contact's
@@ -172,6 +219,7 @@ TEST(StepRule, stepsForRestitutionGrowAsDampingGrows)
     EXPECT_EQ(stepsForRestitution(0.1), 14);
     EXPECT_EQ(stepsForRestitution(0.05), 20);
     EXPECT_EQ(stepsForRestitution(0.001), 48);
+    EXPECT_EQ(stepsForRestitution(0), 48);
     double e = 1;
     int previous = stepsForRestitution(e);
     for (; e > 1e-3; e *= 0.9)
