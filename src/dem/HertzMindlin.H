@@ -20,8 +20,9 @@
 //                restitution that depends on where in the step the contact
 //                starts (e 0.5: -4% to +4% at 9 steps a contact, e 0.1 -38%
 //                to -1%). Two corrections of the damping make it nearly
-//                independent of that phase (e 0.5 within -0.7% and +0.7%
-//                at 7 steps a contact):
+//                independent of that phase (every e from 0.01 to 1 within
+//                1% at the default step of TimeStep.H, 8 steps a contact
+//                for e >= 0.3):
 //                - a window mean: dn^(1/4) (in Sn) is replaced by its mean
 //                  over the kick, dn(s) = dn + u s for |s| < dt/2 with
 //                  u = -vc.n the approach speed, dn clipped at 0 (pairs
@@ -51,8 +52,7 @@
 //                instead is first-order biased (+37% at e 0.1 and 7 steps
 //                a contact); relaxing the unbalanced part alone would need
 //                the pair's net force of the last step.
-//                Both reduce to the plain law for a resting contact (u = 0)
-//                and as dt -> 0.
+//                Both corrections vanish as dt -> 0.
 //   tangential   Ft = -St dt - ct vt,  St = 8 G* sqrt(R* dn),
 //                ct = -2 sqrt(5/6) beta sqrt(St m*), relaxed as the normal
 //                damping is (ct phi(ct dt/mt), mt = 2/7 m* the tangential
@@ -201,10 +201,10 @@ inline __attribute__((always_inline)) void hertzMindlin
     // A plastic contact (e = 0): the damping's relaxed limit, the force
     // that stops the approach within the kick, while the elastic force,
     // unrelaxed, carries a steady load.
-    const bool window = cn > 0;
+    const bool windowInContact = cn > 0;
     const double stopping = select
     (
-        window && dt > 0,
+        windowInContact && dt > 0,
         -k.effectiveMass*normalSpeed/select(dt > 0, dt, 1.0), 0.0
     );
     const double fnMag = select

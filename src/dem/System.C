@@ -331,12 +331,13 @@ void System::pairForces()
     std::size_t q = 0;
     while (q < nPair)
     {
-        // The touching pairs of the next stretch of the list. Branch-free:
-        // whether a listed pair touches is close to a coin toss in a
+        // The pairs to load of the next stretch of the list: touching, or
+        // within the kick's reach of it. Branch-free: whether a listed pair
+        // touches is close to a coin toss in a
         // packed bed, and a mispredicted branch per pair cost more than
         // its contact force.
-        int nTouching = 0, nApart = 0;
-        for (; q < nPair && nTouching < PairContactBlock::capacity; ++q)
+        int nLoaded = 0, nApart = 0;
+        for (; q < nPair && nLoaded < PairContactBlock::capacity; ++q)
         {
             const int i = pairs.i[q];
             const int j = pairs.j[q];
@@ -353,20 +354,20 @@ void System::pairForces()
             const double excess =
                 (p.position[i] - p.position[j]).squaredNorm()
               - radiusSum*radiusSum - reach2;
-            const bool touching = excess < 0
+            const bool loaded = excess < 0
              || excess*excess < 4*radiusSum*radiusSum*reach2;
-            block.pair[nTouching] = int(q);
-            nTouching += touching;
+            block.pair[nLoaded] = int(q);
+            nLoaded += loaded;
             apart_[nApart] = int(q);
-            nApart += !touching;
+            nApart += !loaded;
         }
         for (int a = 0; a < nApart; ++a)
         {
             pairs.spring[apart_[a]].setZero();
         }
 
-        block.size = nTouching;
-        for (int c = 0; c < nTouching; ++c)
+        block.size = nLoaded;
+        for (int c = 0; c < nLoaded; ++c)
         {
             const int pq = block.pair[c];
             const int i = pairs.i[pq];

@@ -17,7 +17,8 @@
 // - restitution: at least stepsForRestitution(e) steps per Hertz contact
 //   time t_c, so that the rebound is within 1% of the set e from any
 //   start phase of the contact within a step (measured over 20 phases,
-//   sphere on wall and sphere on sphere; test RestitutionAtTheDefaultStep).
+//   sphere on wall and sphere on sphere; test
+//   StepRule.reboundsWithinOnePercentAtTheDefaultStepFromAnyPhase).
 //
 // The default step is the least of 20% of T_R of the smallest particle,
 // t_c/stepsForRestitution(e) of every pair and 75% of the spring limit. A
